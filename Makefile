@@ -1,0 +1,39 @@
+# Every target creates the local virtual environment (.venv) on first use.
+# PyTorch: a CPU-only machine gets the CPU build (the local wheel if the machine has one, else the
+# CPU index), never the multi-GB CUDA build. See docs/install.md.
+VENV ?= .venv
+PY := $(VENV)/bin/python
+STAMP := $(VENV)/.installed
+TORCH_VERSION ?= 2.13.0
+
+.PHONY: setup demo test test-expensive lint bench clean
+
+$(STAMP): pyproject.toml
+	python3 -m venv $(VENV)
+	$(PY) -m pip install -q --upgrade "pip>=24"
+	sh scripts/install_torch.sh $(PY) $(TORCH_VERSION)
+	$(PY) -m pip install -q -e ".[dev]"
+	touch $(STAMP)
+
+setup: $(STAMP)
+
+demo: $(STAMP)
+	$(VENV)/bin/mcec demo
+
+test: $(STAMP)
+	$(PY) -m ruff check src tests
+	$(PY) -m mypy
+	$(PY) -m pytest -q -n 2 -m "not expensive"
+
+test-expensive: $(STAMP)
+	$(PY) -m pytest -q -m expensive
+
+lint: $(STAMP)
+	$(PY) -m ruff check src tests
+	$(PY) -m mypy
+
+bench: $(STAMP)
+	$(VENV)/bin/mcec bench env
+
+clean:
+	rm -rf $(VENV) .pytest_cache .mypy_cache .ruff_cache

@@ -1,0 +1,46 @@
+# The paper's scenario (MCEC-MADDPG, section 5.1, Table 1). Values the paper leaves open are the
+# documented choices of docs/model.md. Numbers use YAML floats with a dot (1.0e-3, not 1e-3).
+scenario:
+  area_size_m: 1000.0
+  num_nodes: 40
+  num_uavs: 3
+  episode_steps: 500
+  slot_s: 6.4
+  layout: fixed
+  layout_seed: 0
+nodes:
+  capacitor_j: 800.0
+  initial_energy_min_j: 100.0
+  initial_energy_max_j: 600.0
+  consumption_min_w: 0.05
+  consumption_max_w: 0.15
+  consumption_process: ou
+  consumption_reversion_s: 600.0
+  consumption_std_w: 0.02
+  revive_on_charge: false
+  data_rate_kbps: 2.0
+charging:
+  effective_power_w: 15.0
+  radius_m: 10.0
+  path_loss_exponent: 2.0
+  delta_m: 1.0
+  transmit_power_w: 100.0
+  hover_speed_fraction: 0.1
+uav:
+  max_speed_mps: 15.0
+  altitude_m: 10.0
+  altitude_mode: fixed
+  battery_j: 1.08e+6
+  safe_distance_m: 10.0
+  start_spacing_m: 20.0
+reward:
+  avg_weight: 1.0
+  death_penalty: 5.0
+  collision_penalty: 10.0
+  death_mode: event
+observation:
+  sensing_radius_m: 10.0
+  global_nodes: false
+  share_memory: false
+  see_teammates: false
+  node_frame: relative

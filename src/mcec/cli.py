@@ -1,0 +1,35 @@
+"""The ``mcec`` command: a thin layer over the Python API. Each subcommand lives in
+``mcec.commands.<name>`` and exposes ``add_parser(subparsers)``, which sets ``func``."""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+from mcec import __version__
+from mcec.config import ConfigError
+
+COMMANDS = ("demo", "bench")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="mcec", description=__doc__.splitlines()[0])
+    parser.add_argument("--version", action="version", version=f"mcec {__version__}")
+    sub = parser.add_subparsers(dest="command", required=True)
+    for name in COMMANDS:
+        importlib.import_module(f"mcec.commands.{name}").add_parser(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except ConfigError as exc:
+        print(f"mcec: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,39 @@
+"""Configuration: typed frozen models, presets and dotted overrides."""
+
+from mcec.config.loader import (
+    ConfigError,
+    apply_overrides,
+    available_presets,
+    build,
+    load_env_config,
+    load_yaml,
+    parse_overrides,
+    resolve_preset,
+)
+from mcec.config.schema import (
+    ChargingConfig,
+    EnvConfig,
+    NodeConfig,
+    ObservationConfig,
+    RewardConfig,
+    ScenarioConfig,
+    UAVConfig,
+)
+
+__all__ = [
+    "ChargingConfig",
+    "ConfigError",
+    "EnvConfig",
+    "NodeConfig",
+    "ObservationConfig",
+    "RewardConfig",
+    "ScenarioConfig",
+    "UAVConfig",
+    "apply_overrides",
+    "available_presets",
+    "build",
+    "load_env_config",
+    "load_yaml",
+    "parse_overrides",
+    "resolve_preset",
+]

@@ -1,0 +1,165 @@
+"""Load presets, apply dotted overrides, and turn validation failures into :class:`ConfigError`."""
+
+from __future__ import annotations
+
+import difflib
+import math
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any, TypeVar
+
+import yaml
+from pydantic import BaseModel, ValidationError
+
+from mcec.config.schema import EnvConfig
+
+M = TypeVar("M", bound=BaseModel)
+
+
+class ConfigError(ValueError):
+    """An invalid configuration value or key. The message names the dotted field."""
+
+
+def preset_dirs() -> list[Path]:
+    """Where named presets are looked up: the installed package, then the source checkout."""
+    here = Path(__file__).resolve().parent.parent
+    return [here / "configs", here.parent.parent / "configs"]
+
+
+def available_presets() -> list[str]:
+    names: set[str] = set()
+    for d in preset_dirs():
+        if d.is_dir():
+            names.update(p.stem for p in d.glob("*.yaml"))
+    return sorted(names)
+
+
+def resolve_preset(preset: str | Path) -> Path:
+    """A preset name (``"paper"``) or a path to a YAML file."""
+    p = Path(preset)
+    if p.suffix in {".yaml", ".yml"} or p.exists():
+        if not p.is_file():
+            raise ConfigError(f"preset file not found: {p}")
+        return p
+    for d in preset_dirs():
+        cand = d / f"{preset}.yaml"
+        if cand.is_file():
+            return cand
+    hint = _suggest(str(preset), available_presets())
+    raise ConfigError(f"unknown preset {preset!r}{hint}; available: {available_presets()}")
+
+
+def load_yaml(path: Path) -> dict[str, Any]:
+    try:
+        data = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"{path}: not valid YAML: {exc}") from None
+    if data is None:
+        return {}
+    if not isinstance(data, dict):
+        raise ConfigError(f"{path}: the top level must be a mapping of sections")
+    return data
+
+
+def parse_value(text: str) -> Any:
+    """Parse a CLI override value: numbers (``1e-3`` included, unlike YAML 1.1), booleans, lists."""
+    for conv in (int, float):
+        try:
+            return conv(text)
+        except ValueError:
+            pass
+    return yaml.safe_load(text)
+
+
+def parse_overrides(items: list[str] | None) -> dict[str, Any]:
+    """``["scenario.num_nodes=80", ...]`` -> ``{"scenario.num_nodes": 80}``."""
+    out: dict[str, Any] = {}
+    for item in items or []:
+        key, sep, value = item.partition("=")
+        if not sep or not key.strip():
+            raise ConfigError(f"override {item!r} is not of the form key=value")
+        out[key.strip()] = parse_value(value.strip())
+    return out
+
+
+def apply_overrides(data: dict[str, Any], overrides: Mapping[str, Any] | None) -> dict[str, Any]:
+    """Return a copy of nested ``data`` with dotted ``overrides`` set (unknown keys kept for
+    validation to reject with a suggestion)."""
+    out = _deep_copy(data)
+    for dotted, value in (overrides or {}).items():
+        parts = dotted.split(".")
+        if any(not p for p in parts):
+            raise ConfigError(f"override key {dotted!r} is not a dotted path")
+        node = out
+        for p in parts[:-1]:
+            child = node.get(p)
+            if child is None:
+                child = node[p] = {}
+            elif not isinstance(child, dict):
+                raise ConfigError(f"{dotted}: {p!r} is a value, not a section")
+            node = child
+        node[parts[-1]] = value
+    return out
+
+
+def build(model: type[M], data: Mapping[str, Any], prefix: str = "") -> M:
+    """Validate ``data`` into ``model``; every error names its dotted field."""
+    try:
+        return model.model_validate(dict(data))
+    except ValidationError as exc:
+        raise ConfigError(_format(model, exc, prefix)) from None
+
+
+def load_env_config(
+    preset: str | Path | EnvConfig = "paper", overrides: Mapping[str, Any] | None = None
+) -> EnvConfig:
+    """The resolved :class:`EnvConfig` of a preset (name, YAML path or config) and overrides."""
+    if isinstance(preset, EnvConfig):
+        data = preset.model_dump()
+    else:
+        data = load_yaml(resolve_preset(preset))
+        data = data.get("env", data) if isinstance(data.get("env"), dict) else data
+    return build(EnvConfig, apply_overrides(data, overrides))
+
+
+def _deep_copy(d: Mapping[str, Any]) -> dict[str, Any]:
+    return {k: _deep_copy(v) if isinstance(v, Mapping) else v for k, v in d.items()}
+
+
+def _suggest(word: str, options: list[str]) -> str:
+    close = difflib.get_close_matches(word, options, n=1, cutoff=0.6)
+    return f" (did you mean {close[0]!r}?)" if close else ""
+
+
+def _fields_at(model: type[BaseModel], loc: tuple[Any, ...]) -> list[str]:
+    """Field names of the sub-model at ``loc`` (for 'did you mean' on unknown keys)."""
+    current: Any = model
+    for part in loc:
+        info = getattr(current, "model_fields", {}).get(part)
+        if info is None or not isinstance(info.annotation, type):
+            return []
+        current = info.annotation
+    return list(getattr(current, "model_fields", {}).keys())
+
+
+def _format(model: type[BaseModel], exc: ValidationError, prefix: str) -> str:
+    lines = []
+    for err in exc.errors(include_url=False):
+        loc = tuple(err["loc"])
+        dotted = ".".join(str(p) for p in (prefix, *loc) if p != "")
+        if err["type"] == "extra_forbidden":
+            parent = ".".join(str(p) for p in (prefix, *loc[:-1]) if p != "")
+            options = [f"{parent}.{f}" if parent else f for f in _fields_at(model, loc[:-1])]
+            hint = _suggest(dotted, options)
+            lines.append(f"{dotted}: unknown key{hint}")
+            continue
+        value = err.get("input")
+        shown = "" if isinstance(value, dict) else f" (got {value!r})"
+        if isinstance(value, float) and not math.isfinite(value):
+            shown = f" (got {value})"
+        msg = err["msg"].removeprefix("Value error, ")
+        if not dotted:  # a cross-field rule: its message starts with the dotted field
+            lines.append(msg)
+            continue
+        lines.append(f"{dotted}: {msg}{shown}")
+    return "invalid configuration:\n  " + "\n  ".join(lines)

@@ -1,0 +1,234 @@
+"""Typed, frozen, validated configuration: one model per component.
+
+Every default is the paper's Table 1 (section 5.1) where the paper gives a value; every other default
+is a choice documented in ``docs/model.md`` (the section named in each field's description).
+Derived quantities are properties and are never written back into the config.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Literal
+
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+
+class _Frozen(BaseModel):
+    model_config = ConfigDict(
+        frozen=True, extra="forbid", allow_inf_nan=False, validate_default=True
+    )
+
+
+class ScenarioConfig(_Frozen):
+    """The network and the episode (section 5.1, Table 1)."""
+
+    area_size_m: float = Field(1000.0, gt=0, description="Side of the square area (Table 1).")
+    num_nodes: int = Field(40, gt=0, le=10_000, description="N sensor nodes (section 5.1).")
+    num_uavs: int = Field(3, gt=0, le=64, description="M rotary-wing UAVs (Table 1).")
+    episode_steps: int = Field(500, gt=0, description="T slots per episode (Table 1).")
+    slot_s: float = Field(
+        6.4, gt=0, le=3600, description="Slot length delta_t in s (eq. 6); docs/model.md 'Slot'."
+    )
+    layout: Literal["fixed", "random"] = Field(
+        "fixed", description="'fixed': one node map for every episode (drawn from layout_seed); "
+        "'random': a new map each episode."
+    )
+    layout_seed: int = Field(0, ge=0, description="Seed of the node map when layout='fixed'.")
+
+
+class NodeConfig(_Frozen):
+    """Capacitor-powered SWIPT sensor nodes (sections 3.1, 5.1)."""
+
+    capacitor_j: float = Field(800.0, gt=0, description="E_cap (Table 1).")
+    initial_energy_min_j: float = Field(100.0, ge=0, description="Initial energy range (Table 1).")
+    initial_energy_max_j: float = Field(600.0, ge=0, description="Initial energy range (Table 1).")
+    consumption_min_w: float = Field(0.05, ge=0, description="Consumption range in J/s (Table 1).")
+    consumption_max_w: float = Field(0.15, ge=0, description="Consumption range in J/s (Table 1).")
+    consumption_process: Literal["ou", "constant", "iid"] = Field(
+        "ou", description="How each node's rate varies in time; docs/model.md 'Consumption'."
+    )
+    consumption_reversion_s: float = Field(
+        600.0, gt=0, description="OU mean-reversion time 1/theta in s."
+    )
+    consumption_std_w: float = Field(
+        0.02, ge=0, description="OU stationary standard deviation in J/s."
+    )
+    revive_on_charge: bool = Field(
+        False, description="Whether a dead node restarts when recharged; docs/model.md 'Death'."
+    )
+    data_rate_kbps: float = Field(
+        2.0, ge=0, description="Data rate of each living node in kbps; docs/model.md 'Throughput'."
+    )
+
+    @model_validator(mode="after")
+    def _ranges(self) -> NodeConfig:
+        if self.initial_energy_min_j > self.initial_energy_max_j:
+            raise ValueError("initial_energy_min_j must not exceed initial_energy_max_j")
+        if self.initial_energy_max_j > self.capacitor_j:
+            raise ValueError("initial_energy_max_j must not exceed capacitor_j")
+        if self.consumption_min_w > self.consumption_max_w:
+            raise ValueError("consumption_min_w must not exceed consumption_max_w")
+        return self
+
+
+class ChargingConfig(_Frozen):
+    """One-to-one hover charging, eq. (1)."""
+
+    effective_power_w: float = Field(
+        15.0, gt=0, description="Received power at the hover point, directly above the node "
+        "at the flight altitude (Table 1)."
+    )
+    radius_m: float = Field(
+        10.0, gt=0, description="Effective charging radius: horizontal UAV-node distance (Table 1)."
+    )
+    path_loss_exponent: float = Field(2.0, ge=2.0, le=6.0, description="alpha in eq. (1).")
+    delta_m: float = Field(1.0, gt=0, description="Delta in eq. (1), avoids the d=0 singularity.")
+    transmit_power_w: float = Field(
+        100.0, gt=0, description="P_t, drawn from the UAV battery while charging."
+    )
+    hover_speed_fraction: float = Field(
+        0.1, ge=0, le=1, description="A UAV hovers when its speed is at most this fraction of "
+        "V_max (section 4.1, 'velocity approaches zero')."
+    )
+
+    def gain(self, reference_distance_m: float) -> float:
+        """eta_0 of eq. (1) such that P_r(reference_distance_m) equals ``effective_power_w``."""
+        return (
+            self.effective_power_w
+            * (reference_distance_m + self.delta_m) ** self.path_loss_exponent
+            / self.transmit_power_w
+        )
+
+
+class UAVConfig(_Frozen):
+    """Rotary-wing UAVs: kinematics (eqs. 5, 6, 12, 13), battery (eq. 10), propulsion power.
+
+    The propulsion parameters are those of Zeng, Xu and Zhang (IEEE TWC 2019, Table I).
+    """
+
+    max_speed_mps: float = Field(15.0, gt=0, le=100, description="V_max (Table 1).")
+    altitude_m: float = Field(10.0, gt=0, description="Fixed flight altitude H.")
+    altitude_mode: Literal["fixed", "free"] = Field(
+        "fixed", description="'fixed': v_z is ignored; 'free': v_z moves the UAV within "
+        "[min_altitude_m, max_altitude_m]."
+    )
+    min_altitude_m: float = Field(5.0, gt=0)
+    max_altitude_m: float = Field(50.0, gt=0)
+    battery_j: float = Field(
+        1.08e6, gt=0, description="Battery capacity in J (300 Wh); docs/model.md 'UAV energy'."
+    )
+    safe_distance_m: float = Field(10.0, ge=0, description="D_safe of eqs. (4), (14c).")
+    start_spacing_m: float = Field(
+        20.0, ge=0, description="UAVs start on a ring around the centre with this spacing."
+    )
+    # Zeng, Xu, Zhang 2019, Table I.
+    weight_n: float = Field(20.0, gt=0, description="Aircraft weight W in N.")
+    air_density: float = Field(1.225, gt=0, description="rho in kg/m^3.")
+    rotor_radius_m: float = Field(0.4, gt=0, description="R.")
+    rotor_disc_area_m2: float = Field(0.503, gt=0, description="A.")
+    blade_angular_velocity: float = Field(300.0, gt=0, description="Omega in rad/s.")
+    rotor_solidity: float = Field(0.05, gt=0, description="s.")
+    fuselage_drag_ratio: float = Field(0.6, ge=0, description="d0.")
+    induced_power_correction: float = Field(0.1, ge=0, description="k.")
+    profile_drag_coefficient: float = Field(0.012, ge=0, description="delta.")
+
+    @property
+    def tip_speed(self) -> float:
+        """U_tip = Omega R in m/s."""
+        return self.blade_angular_velocity * self.rotor_radius_m
+
+    @property
+    def blade_profile_power_w(self) -> float:
+        """P0 = delta/8 rho s A Omega^3 R^3."""
+        return (
+            self.profile_drag_coefficient / 8.0 * self.air_density * self.rotor_solidity
+            * self.rotor_disc_area_m2 * self.blade_angular_velocity**3 * self.rotor_radius_m**3
+        )
+
+    @property
+    def induced_power_w(self) -> float:
+        """Pi = (1 + k) W^(3/2) / sqrt(2 rho A)."""
+        return (1.0 + self.induced_power_correction) * self.weight_n**1.5 / math.sqrt(
+            2.0 * self.air_density * self.rotor_disc_area_m2
+        )
+
+    @property
+    def induced_velocity_mps(self) -> float:
+        """v0 = sqrt(W / (2 rho A)), mean rotor induced velocity in hover."""
+        return math.sqrt(self.weight_n / (2.0 * self.air_density * self.rotor_disc_area_m2))
+
+    @model_validator(mode="after")
+    def _altitudes(self) -> UAVConfig:
+        if self.min_altitude_m > self.max_altitude_m:
+            raise ValueError("min_altitude_m must not exceed max_altitude_m")
+        if self.altitude_mode == "free" and not (
+            self.min_altitude_m <= self.altitude_m <= self.max_altitude_m
+        ):
+            raise ValueError("altitude_m must lie in [min_altitude_m, max_altitude_m]")
+        return self
+
+
+class RewardConfig(_Frozen):
+    """Eq. (14): r = w_avg r_avg + r_dead + r_collision."""
+
+    avg_weight: float = Field(1.0, ge=0, description="Weight of r_avg (14a); the paper uses 1.")
+    death_penalty: float = Field(5.0, ge=0, description="lambda of (14b); > 1 per section 4.1.")
+    collision_penalty: float = Field(10.0, ge=0, description="C of (14c); C >= lambda.")
+    death_mode: Literal["event", "per_slot"] = Field(
+        "event", description="'event': -lambda for each node in the slot it dies; 'per_slot': "
+        "-lambda for each dead node in every slot. docs/model.md 'Reward'."
+    )
+
+    @model_validator(mode="after")
+    def _c_ge_lambda(self) -> RewardConfig:
+        if self.collision_penalty < self.death_penalty:
+            raise ValueError("collision_penalty (C) must be >= death_penalty (lambda), section 4.1")
+        return self
+
+
+class ObservationConfig(_Frozen):
+    """Per-UAV observation, eq. (11), and the options beyond it."""
+
+    sensing_radius_m: float = Field(
+        10.0, ge=0, description="Nodes within this horizontal distance are sensed exactly; the "
+        "paper senses 'within its charging range'."
+    )
+    global_nodes: bool = Field(
+        False, description="Every UAV sees every node's true energy (a fully observed variant)."
+    )
+    share_memory: bool = Field(
+        False, description="Teammates pool what they sensed (an ideal communication link)."
+    )
+    see_teammates: bool = Field(
+        False, description="Append the other UAVs' relative positions to each observation."
+    )
+    node_frame: Literal["relative", "absolute"] = Field(
+        "relative", description="Node map as offsets from the UAV ('relative') or as positions."
+    )
+
+
+class EnvConfig(_Frozen):
+    """The whole environment: one sub-config per component."""
+
+    scenario: ScenarioConfig = ScenarioConfig()
+    nodes: NodeConfig = NodeConfig()
+    charging: ChargingConfig = ChargingConfig()
+    uav: UAVConfig = UAVConfig()
+    reward: RewardConfig = RewardConfig()
+    observation: ObservationConfig = ObservationConfig()
+
+    @model_validator(mode="after")
+    def _cross(self) -> EnvConfig:
+        area = self.scenario.area_size_m
+        if self.charging.radius_m >= area:
+            raise ValueError("charging.radius_m: must be smaller than scenario.area_size_m")
+        if self.observation.sensing_radius_m > area * math.sqrt(2.0):
+            raise ValueError("observation.sensing_radius_m: exceeds the area's diagonal")
+        if self.uav.start_spacing_m * self.scenario.num_uavs > area * math.pi:
+            raise ValueError("uav.start_spacing_m: the start ring does not fit in the area")
+        return self
+
+    @property
+    def hover_reference_distance_m(self) -> float:
+        """3-D UAV-node distance at the hover point: the flight altitude H."""
+        return self.uav.altitude_m

@@ -1,0 +1,1 @@
+"""The batched simulator core: state, physics, observations, reward."""

@@ -1,0 +1,321 @@
+"""The batched BSSN simulator: orchestrates the pure functions of :mod:`mcec.sim.physics`.
+
+B independent environments step at once. There is no Python loop over environments, nodes or UAVs
+in :meth:`BatchedCore.step`; :meth:`BatchedCore.reset` loops over the environments being reset,
+because each owns a ``numpy.random.Generator``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from mcec.config.schema import EnvConfig
+from mcec.sim import physics
+from mcec.sim.observation import (
+    global_state,
+    never_seen,
+    observation_dim,
+    observe,
+    sense,
+    state_dim,
+)
+from mcec.sim.reward import rewards
+from mcec.sim.rng import counter_innovation, counter_uniform
+from mcec.sim.state import EnvState
+
+SLOT_METRICS = (
+    "avg_residual_energy_j",
+    "min_residual_energy_j",
+    "dead_nodes",
+    "survival_rate",
+    "throughput_kbps",
+    "collisions",
+    "energy_delivered_j",
+    "energy_transmitted_j",
+    "uav_energy_spent_j",
+    "charging_uavs",
+    "depleted_uavs",
+    "jain_fairness",
+)
+"""Keys of the per-slot metrics (each a (B,) array), see :meth:`BatchedCore.step`."""
+
+EPISODE_METRICS = (
+    "episode_reward",
+    "avg_residual_energy_j",
+    "min_residual_energy_j",
+    "final_avg_residual_energy_j",
+    "dead_nodes",
+    "survival_rate",
+    "throughput_kbps",
+    "collisions",
+    "energy_delivered_j",
+    "uav_energy_spent_j",
+    "charging_efficiency",
+    "jain_fairness",
+    "depleted_uavs",
+    "length",
+)
+"""Keys of the episode summary emitted when an episode ends."""
+
+
+@dataclass(frozen=True)
+class StepResult:
+    obs: NDArray[np.float32]  # (B, M, obs_dim)
+    rewards: NDArray[np.float64]  # (B, M)
+    terminated: NDArray[np.bool_]  # (B,) every node dead and revival off: nothing left to do
+    truncated: NDArray[np.bool_]  # (B,) the T-slot limit
+    metrics: dict[str, NDArray[Any]]  # SLOT_METRICS, each (B,)
+    targets: NDArray[np.int64]  # (B, M) node each UAV charged in the slot, -1 for none
+
+
+class BatchedCore:
+    """B environments of one :class:`EnvConfig`.
+
+    Seeding: environment b is seeded with ``seeds[b]``; its episodes (the first and every later
+    one) are drawn from ``numpy.random.default_rng(seeds[b])``, so the same seeds give the same
+    episodes whatever the batch size.
+    """
+
+    def __init__(self, cfg: EnvConfig, num_envs: int) -> None:
+        if num_envs < 1:
+            raise ValueError(f"num_envs must be >= 1, got {num_envs}")
+        self.cfg = cfg
+        self.num_envs = num_envs
+        sc, uc, cc = cfg.scenario, cfg.uav, cfg.charging
+        self.n, self.m = sc.num_nodes, sc.num_uavs
+        self.obs_dim = observation_dim(cfg)
+        self.state_dim = state_dim(cfg)
+        self._memory_m = 1 if cfg.observation.share_memory else self.m
+        self._fixed_alt = uc.altitude_mode == "fixed"
+        self._z_lo = uc.altitude_m if self._fixed_alt else uc.min_altitude_m
+        self._z_hi = uc.altitude_m if self._fixed_alt else uc.max_altitude_m
+        self._gain = cc.gain(cfg.hover_reference_distance_m)
+        self._hover_speed = cc.hover_speed_fraction * uc.max_speed_mps
+        self._prop = dict(
+            p0_w=uc.blade_profile_power_w, pi_w=uc.induced_power_w, tip_speed_mps=uc.tip_speed,
+            v0_mps=uc.induced_velocity_mps, d0=uc.fuselage_drag_ratio, rho=uc.air_density,
+            s=uc.rotor_solidity, area_m2=uc.rotor_disc_area_m2,
+        )
+        self._fixed_layout = (
+            np.random.default_rng(sc.layout_seed).uniform(0.0, sc.area_size_m, size=(self.n, 2))
+            if sc.layout == "fixed" else None
+        )
+        self._start = self._start_positions()
+        self.state = EnvState.zeros(num_envs, self.n, self.m, self._memory_m)
+        self._rows = np.arange(num_envs)[:, None]
+        self._rngs: list[np.random.Generator] = [np.random.default_rng(0)] * num_envs
+        self._acc: dict[str, NDArray[np.float64]] = {}
+        self._reset_accumulators(np.ones(num_envs, dtype=bool))
+
+    # ----------------------------------------------------------------------------- reset
+    def _start_positions(self) -> NDArray[np.float64]:
+        """(M, 3): a ring around the centre whose neighbours are ``start_spacing_m`` apart."""
+        sc, uc = self.cfg.scenario, self.cfg.uav
+        c = sc.area_size_m / 2.0
+        pos = np.tile([c, c, uc.altitude_m], (self.m, 1))
+        if self.m > 1 and uc.start_spacing_m > 0:
+            radius = uc.start_spacing_m / (2.0 * math.sin(math.pi / self.m))
+            ang = 2.0 * math.pi * np.arange(self.m) / self.m
+            pos[:, 0] += radius * np.cos(ang)
+            pos[:, 1] += radius * np.sin(ang)
+        return pos
+
+    def seed(self, seeds: list[int | None], mask: NDArray[np.bool_] | None = None) -> None:
+        """Give environment b its own generator, ``default_rng(seeds[b])`` (None: fresh entropy),
+        for every b (or every b where ``mask`` is True)."""
+        if len(seeds) != self.num_envs:
+            raise ValueError(f"expected {self.num_envs} seeds, got {len(seeds)}")
+        if mask is None:
+            self._rngs = [np.random.default_rng(s) for s in seeds]
+        else:
+            for b in np.flatnonzero(mask):
+                self._rngs[b] = np.random.default_rng(seeds[b])
+
+    def reset(self, mask: NDArray[np.bool_] | None = None) -> None:
+        """Start a new episode in every environment where ``mask`` is True (all by default)."""
+        if mask is None:
+            mask = np.ones(self.num_envs, dtype=bool)
+        sc, nc = self.cfg.scenario, self.cfg.nodes
+        s = self.state
+        for b in np.flatnonzero(mask):
+            rng = self._rngs[b]
+            if self._fixed_layout is None:
+                s.node_xy[b] = rng.uniform(0.0, sc.area_size_m, size=(self.n, 2))
+            else:
+                s.node_xy[b] = self._fixed_layout
+            s.energy[b] = rng.uniform(nc.initial_energy_min_j, nc.initial_energy_max_j, self.n)
+            s.rate_mean[b] = rng.uniform(nc.consumption_min_w, nc.consumption_max_w, self.n)
+            s.key[b] = rng.integers(0, 2**64, dtype=np.uint64)
+        s.rate[mask] = s.rate_mean[mask]
+        s.alive[mask] = s.energy[mask] > 0.0
+        s.uav_pos[mask] = self._start
+        s.battery[mask] = self.cfg.uav.battery_j
+        s.t[mask] = 0
+        s.seen_step[mask] = never_seen(self.cfg)
+        s.seen_energy[mask] = 0.0
+        sub = s.select(np.flatnonzero(mask))
+        dx, dy = physics.ground_offsets(sub.uav_pos, sub.node_xy)
+        sense(sub, dx * dx + dy * dy, self.cfg.observation.sensing_radius_m, self._memory_m == 1)
+        s.seen_energy[mask], s.seen_step[mask] = sub.seen_energy, sub.seen_step
+        self._reset_accumulators(mask)
+
+    def _reset_accumulators(self, mask: NDArray[np.bool_]) -> None:
+        for k in ("reward", "energy", "throughput", "collisions", "delivered", "transmitted",
+                  "spent", "fairness"):
+            self._acc.setdefault(k, np.zeros(self.num_envs))[mask] = 0.0
+        self._acc.setdefault("min_energy", np.zeros(self.num_envs))[mask] = np.inf
+
+    # ----------------------------------------------------------------------------- step
+    def step(self, actions: NDArray[np.float64]) -> StepResult:
+        """Advance every environment by one slot of ``scenario.slot_s`` seconds.
+
+        Order within a slot: move (eqs. 5, 6, 13), charge at the new position (eq. 1, section 3.1),
+        node energy and deaths (eq. 3), UAV battery (propulsion + transmit), consumption rate of
+        the next slot, collisions (eq. 4), sensing, reward (eq. 14).
+
+        Args:
+            actions: (B, M, 3) finite normalized velocities (eq. 12); values outside [-1, 1] are
+                clipped. Validation is the callers' (see :mod:`mcec.envs.vector`).
+        """
+        cfg, s = self.cfg, self.state
+        sc, nc, cc, uc = cfg.scenario, cfg.nodes, cfg.charging, cfg.uav
+        dt, n = sc.slot_s, self.n
+        flying = s.battery > 0.0  # (B, M)
+
+        a = np.maximum(np.minimum(actions, 1.0), -1.0)
+        vel = physics.commanded_velocity(a, uc.max_speed_mps, self._fixed_alt)
+        vel *= flying[..., None]
+        old = s.uav_pos
+        s.uav_pos = physics.move(old, vel, dt, sc.area_size_m, self._z_lo, self._z_hi)
+        disp = s.uav_pos - old
+        speed = np.sqrt((disp * disp).sum(axis=2)) * (1.0 / dt)
+
+        dx, dy = physics.ground_offsets(s.uav_pos, s.node_xy)  # (B, M, N)
+        dist2 = dx * dx + dy * dy
+        nearest = dist2.argmin(axis=2)  # (B, M)
+        near_d = np.sqrt(dist2.min(axis=2))
+        rows = self._rows
+        near_e = s.energy[rows, nearest]
+        takes = s.alive[rows, nearest] | nc.revive_on_charge
+        ok = (near_d <= cc.radius_m) & flying & (speed <= self._hover_speed)
+        ok &= takes & (near_e < nc.capacitor_j)
+        target = physics.assign_charging(nearest, near_d, ok)  # (B, M)
+        charging = target >= 0
+        d3 = np.sqrt(near_d * near_d + s.uav_pos[..., 2] ** 2)
+        p_r = physics.received_power(d3, self._gain, cc.transmit_power_w, cc.delta_m,
+                                     cc.path_loss_exponent)
+        # Scatter each winner's energy onto its node; non-chargers write to a spare column N.
+        buf = np.zeros((self.num_envs, n + 1))
+        buf[rows, np.where(charging, target, n)] = p_r * dt
+        charge = buf[:, :n]
+
+        was_alive = s.alive
+        s.energy, s.alive, stored = physics.node_energy_update(
+            s.energy, s.alive, charge, s.rate, dt, nc.capacitor_j, nc.revive_on_charge
+        )
+        alive_n = s.alive.sum(axis=1)
+        newly_dead = was_alive.sum(axis=1) - alive_n if not nc.revive_on_charge else (
+            (was_alive & ~s.alive).sum(axis=1)
+        )
+        dead = n - alive_n
+
+        power = physics.propulsion_power(speed, **self._prop) + cc.transmit_power_w * charging
+        spent = np.minimum(power * dt * flying, s.battery)
+        s.battery = s.battery - spent
+
+        s.t = s.t + 1
+        s.rate = self._next_rate()
+
+        airborne = s.battery > 0.0
+        colliding, pairs = physics.pairwise_collisions(s.uav_pos, airborne, uc.safe_distance_m)
+        sense(s, dist2, cfg.observation.sensing_radius_m, self._memory_m == 1)
+
+        mean_e = s.energy.mean(axis=1)
+        r = rewards(mean_e * (1.0 / nc.capacitor_j), newly_dead, dead, colliding, cfg.reward)
+        n_charging = charging.sum(axis=1)
+        metrics: dict[str, NDArray[Any]] = {
+            "avg_residual_energy_j": mean_e,
+            "min_residual_energy_j": s.energy.min(axis=1),
+            "dead_nodes": dead,
+            "survival_rate": alive_n * (1.0 / n),
+            "throughput_kbps": alive_n * nc.data_rate_kbps,
+            "collisions": pairs,
+            "energy_delivered_j": stored.sum(axis=1),
+            "energy_transmitted_j": (cc.transmit_power_w * dt) * n_charging,
+            "uav_energy_spent_j": spent.sum(axis=1),
+            "charging_uavs": n_charging,
+            "depleted_uavs": self.m - airborne.sum(axis=1),
+            "jain_fairness": physics.jain_fairness(s.energy),
+        }
+        self._accumulate(r, metrics)
+        terminated = (alive_n == 0) & (not nc.revive_on_charge)
+        truncated = (s.t >= sc.episode_steps) & ~terminated
+        obs = observe(s, cfg, dx, dy)
+        return StepResult(obs, r, terminated, truncated, metrics, target)
+
+    def _next_rate(self) -> NDArray[np.float64]:
+        nc, s = self.cfg.nodes, self.state
+        if nc.consumption_process == "constant":
+            return s.rate_mean
+        if nc.consumption_process == "iid":
+            noise = counter_uniform(s.key, s.t, self.n)
+        else:
+            noise = counter_innovation(s.key, s.t, self.n)
+        return physics.consumption_step(
+            s.rate, s.rate_mean, noise, nc.consumption_process, self.cfg.scenario.slot_s,
+            nc.consumption_reversion_s, nc.consumption_std_w, nc.consumption_min_w,
+            nc.consumption_max_w,
+        )
+
+    # ----------------------------------------------------------------------------- metrics
+    def _accumulate(self, r: NDArray[np.float64], mt: dict[str, NDArray[Any]]) -> None:
+        a = self._acc
+        a["reward"] += r.mean(axis=1)
+        a["energy"] += mt["avg_residual_energy_j"]
+        a["throughput"] += mt["throughput_kbps"]
+        a["collisions"] += mt["collisions"]
+        a["delivered"] += mt["energy_delivered_j"]
+        a["transmitted"] += mt["energy_transmitted_j"]
+        a["spent"] += mt["uav_energy_spent_j"]
+        a["fairness"] += mt["jain_fairness"]
+        np.minimum(a["min_energy"], mt["min_residual_energy_j"], out=a["min_energy"])
+
+    def episode_summary(self, metrics: dict[str, NDArray[Any]]) -> dict[str, NDArray[np.float64]]:
+        """Episode metrics so far, (B,) each (see :data:`EPISODE_METRICS`).
+
+        Time averages are over the slots played, eq. (2) for the residual energy; ``episode_reward``
+        is the team's cumulative reward, averaged over UAVs.
+        """
+        a = self._acc
+        steps = np.maximum(self.state.t, 1).astype(np.float64)
+        tx = a["transmitted"]
+        return {
+            "episode_reward": a["reward"].copy(),
+            "avg_residual_energy_j": a["energy"] / steps,
+            "min_residual_energy_j": a["min_energy"].copy(),
+            "final_avg_residual_energy_j": metrics["avg_residual_energy_j"].astype(np.float64),
+            "dead_nodes": metrics["dead_nodes"].astype(np.float64),
+            "survival_rate": metrics["survival_rate"].astype(np.float64),
+            "throughput_kbps": a["throughput"] / steps,
+            "collisions": a["collisions"].copy(),
+            "energy_delivered_j": a["delivered"].copy(),
+            "uav_energy_spent_j": a["spent"].copy(),
+            "charging_efficiency": np.where(tx > 0, a["delivered"] / np.maximum(tx, 1e-12), 0.0),
+            "jain_fairness": a["fairness"] / steps,
+            "depleted_uavs": metrics["depleted_uavs"].astype(np.float64),
+            "length": self.state.t.astype(np.float64),
+        }
+
+    # ----------------------------------------------------------------------------- views
+    def observations(self) -> NDArray[np.float32]:
+        """(B, M, obs_dim) current observations (eq. 11)."""
+        return observe(self.state, self.cfg)
+
+    def global_state(self) -> NDArray[np.float32]:
+        """(B, state_dim) global state for centralized critics (eqs. 8-10)."""
+        return global_state(self.state, self.cfg)

@@ -1,0 +1,170 @@
+"""The paper's system model as pure functions over batched arrays.
+
+Shapes: B environments, N nodes, M UAVs. Units: metres, seconds, joules, watts.
+Equation numbers refer to ``shared/paper/MCEC-MADDPG.txt``; ``docs/model.md`` maps each one here.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+F = NDArray[np.float64]
+Bool = NDArray[np.bool_]
+
+
+def received_power(distance_m: F, gain: float, transmit_power_w: float, delta_m: float,
+                   alpha: float) -> F:
+    """Eq. (1): P_r(d) = eta_0 P_t / (d + Delta)^alpha, in W, elementwise."""
+    return gain * transmit_power_w / (distance_m + delta_m) ** alpha
+
+
+def propulsion_power(speed_mps: F, p0_w: float, pi_w: float, tip_speed_mps: float,
+                     v0_mps: float, d0: float, rho: float, s: float, area_m2: float) -> F:
+    """Rotary-wing propulsion power of Zeng, Xu, Zhang (2019), eq. (12) there, in W.
+
+    P(V) = P0 (1 + 3V^2/U_tip^2) + Pi (sqrt(1 + V^4/(4 v0^4)) - V^2/(2 v0^2))^(1/2)
+           + 1/2 d0 rho s A V^3
+    """
+    v2 = speed_mps * speed_mps
+    blade = p0_w * (1.0 + 3.0 * v2 / tip_speed_mps**2)
+    induced = pi_w * np.sqrt(np.sqrt(1.0 + v2 * v2 / (4.0 * v0_mps**4)) - v2 / (2.0 * v0_mps**2))
+    parasite = 0.5 * d0 * rho * s * area_m2 * v2 * speed_mps
+    return blade + induced + parasite
+
+
+def commanded_velocity(actions: F, max_speed_mps: float, fixed_altitude: bool) -> F:
+    """Eqs. (12), (13) with the speed limit (5): v = a V_max, projected onto ||v|| <= V_max.
+
+    Args:
+        actions: (B, M, 3) normalized velocities in [-1, 1].
+    Returns:
+        (B, M, 3) velocities in m/s; v_z is zero at fixed altitude.
+    """
+    v = actions * max_speed_mps
+    if fixed_altitude:
+        v[..., 2] = 0.0
+    speed = np.sqrt(np.einsum("bmk,bmk->bm", v, v))
+    scale = np.minimum(1.0, max_speed_mps / np.maximum(speed, 1e-12))
+    return v * scale[..., None]
+
+
+def move(pos: F, vel: F, dt: float, area_m: float, z_min: float, z_max: float) -> F:
+    """Eq. (6): q(t+1) = q(t) + v dt, clamped to the area (a UAV stops at the edge)."""
+    new = pos + vel * dt
+    np.clip(new[..., :2], 0.0, area_m, out=new[..., :2])
+    np.clip(new[..., 2], z_min, z_max, out=new[..., 2])
+    return new
+
+
+def ground_offsets(uav_xy: F, node_xy: F) -> tuple[F, F]:
+    """Node-minus-UAV ground offsets (dx, dy), each (B, M, N), m, from (B, M, 2) and (B, N, 2)."""
+    dx = node_xy[:, None, :, 0] - uav_xy[:, :, 0, None]
+    dy = node_xy[:, None, :, 1] - uav_xy[:, :, 1, None]
+    return dx, dy
+
+
+def assign_charging(nearest: NDArray[np.int64], dist_m: F, ok: Bool) -> NDArray[np.int64]:
+    """One-to-one assignment (section 3.1).
+
+    A UAV may charge only the node nearest to it (the one it hovers over) and only if ``ok``
+    (within the charging radius, hovering, node alive and not full). Each node is charged by at
+    most one UAV: of UAVs over the same node the nearest wins, ties going to the lower UAV index;
+    a UAV that loses charges nothing in that slot.
+
+    Args:
+        nearest: (B, M) index of each UAV's nearest node.
+        dist_m: (B, M) horizontal distance to it.
+        ok: (B, M) whether the UAV may charge it.
+    Returns:
+        (B, M) node index per UAV, -1 where it charges nothing.
+    """
+    target = np.where(ok, nearest, -1)
+    m = target.shape[1]
+    if m > 1:
+        same = (target[:, :, None] == target[:, None, :]) & (target[:, :, None] >= 0)
+        closer = dist_m[:, None, :] < dist_m[:, :, None]  # [b, j, k]: k is closer than j
+        tie = (dist_m[:, None, :] == dist_m[:, :, None]) & _LOWER[m]
+        loses = (same & (closer | tie)).any(axis=2)
+        target = np.where(loses, -1, target)
+    return target
+
+
+class _LowerIndex(dict[int, Bool]):
+    """_LOWER[m][j, k] is True where k < j (cached per team size)."""
+
+    def __missing__(self, m: int) -> Bool:
+        v = np.tril(np.ones((m, m), dtype=bool), k=-1)[None]
+        self[m] = v
+        return v
+
+
+_LOWER = _LowerIndex()
+
+
+def node_energy_update(energy: F, alive: Bool, charge_j: F, rate_w: F, dt: float,
+                       capacitor_j: float, revive: bool) -> tuple[F, Bool, F]:
+    """One slot of node energy (section 3.1, eq. 3): E' = clip(E + charge - c dt, 0, E_cap).
+
+    A node at zero energy is dead. Without revival a dead node stays dead, at zero, and takes no
+    charge; with revival it is alive again whenever its energy is positive.
+
+    Returns:
+        (new energy (B, N), new alive (B, N), stored charge (B, N)): the charge that entered the
+        capacitor, i.e. ``charge_j`` less what overflowed E_cap.
+    """
+    if revive:
+        active = np.ones_like(alive)
+    else:
+        active = alive
+    gross = energy + charge_j - rate_w * dt
+    new = np.clip(gross, 0.0, capacitor_j)
+    overflow = np.maximum(gross - capacitor_j, 0.0)
+    stored = np.where(active, charge_j - np.minimum(overflow, charge_j), 0.0)
+    new = np.where(active, new, 0.0)
+    new_alive = new > 0.0
+    return new, new_alive, stored
+
+
+def consumption_step(rate_w: F, mean_w: F, noise: F, process: str, dt: float,
+                     reversion_s: float, std_w: float, lo: float, hi: float) -> F:
+    """Next slot's consumption rate, J/s, kept within [lo, hi] (section 5.1).
+
+    - ``ou``: Ornstein-Uhlenbeck around each node's own mean, exact discretisation
+      c' = m + (c - m) e^(-dt/tau) + std sqrt(1 - e^(-2 dt/tau)) xi, clipped to [lo, hi], where
+      ``noise`` holds zero-mean, unit-variance innovations xi;
+    - ``constant``: c' = m;
+    - ``iid``: a fresh uniform draw on [lo, hi] each slot (``noise`` holds uniforms then).
+    """
+    if process == "constant":
+        return mean_w
+    if process == "iid":
+        return lo + (hi - lo) * noise
+    decay = np.exp(-dt / reversion_s)
+    step_std = std_w * np.sqrt(1.0 - decay * decay)
+    nxt = mean_w + (rate_w - mean_w) * decay + step_std * noise
+    return np.minimum(np.maximum(nxt, lo), hi)
+
+
+def pairwise_collisions(pos: F, active: Bool, safe_distance_m: float) -> tuple[Bool, NDArray[np.int64]]:
+    """Eqs. (4), (14c): UAVs closer than or at D_safe.
+
+    Args:
+        pos: (B, M, 3) positions; active: (B, M) airborne UAVs (a depleted UAV has landed).
+    Returns:
+        (per-UAV flag (B, M): within D_safe of another, colliding pairs per environment (B,)).
+    """
+    d = pos[:, :, None, :] - pos[:, None, :, :]
+    dist2 = np.einsum("bjkc,bjkc->bjk", d, d)
+    m = pos.shape[1]
+    close = (dist2 <= safe_distance_m**2) & ~np.eye(m, dtype=bool)[None]
+    close &= active[:, :, None] & active[:, None, :]
+    return close.any(axis=2), close.sum(axis=(1, 2)) // 2
+
+
+def jain_fairness(energy: F) -> F:
+    """Jain's index (sum E)^2 / (N sum E^2) over nodes, (B,); 1 when all nodes are empty."""
+    s = energy.sum(axis=1)
+    s2 = np.einsum("bn,bn->b", energy, energy)
+    n = energy.shape[1]
+    return np.where(s2 > 0, s * s / (n * np.maximum(s2, 1e-300)), 1.0)
