@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 
 
-def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("bench", help="benchmarks (see docs/performance.md)")
     p.add_argument("target", choices=["env"], help="what to measure")
     p.add_argument("--seconds", type=float, default=2.0, help="time per measurement")

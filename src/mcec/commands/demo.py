@@ -14,7 +14,7 @@ from mcec.envs import make_vec_env
 from mcec.policies import make_policy
 
 
-def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("demo", help="run one short episode and draw the final state")
     add_env_args(p)
     p.add_argument("--controller", default="idle", help="registered controller (default: idle)")

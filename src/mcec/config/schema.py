@@ -1,7 +1,8 @@
 """Typed, frozen, validated configuration: one model per component.
 
-Every default is the paper's Table 1 (section 5.1) where the paper gives a value; every other default
-is a choice documented in ``docs/model.md`` (the section named in each field's description).
+Every default is the paper's Table 1 (section 5.1) where the paper gives a value; every other
+default is a choice documented in ``docs/model.md`` (the section named in each field's
+description).
 Derived quantities are properties and are never written back into the config.
 """
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections import deque
 from collections.abc import Mapping
 from pathlib import Path
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 from gymnasium import spaces
@@ -19,7 +19,7 @@ from mcec.sim.core import BatchedCore
 TRAIL_SLOTS = 60
 
 
-class BSSNParallelEnv(ParallelEnv):  # type: ignore[misc]
+class BSSNParallelEnv(ParallelEnv):
     """One BSSN environment with agents ``uav_0 ... uav_{M-1}``.
 
     Observations follow eq. (11) (see :func:`mcec.sim.observation.observation_dim` for the layout);
@@ -30,7 +30,9 @@ class BSSNParallelEnv(ParallelEnv):  # type: ignore[misc]
     (without revival); then ``agents`` is empty until :meth:`reset`.
     """
 
-    metadata = {"render_modes": ["rgb_array"], "name": "mcec_bssn_v0", "is_parallelizable": True}
+    metadata: ClassVar[dict[str, Any]] = {
+        "render_modes": ["rgb_array"], "name": "mcec_bssn_v0", "is_parallelizable": True,
+    }
 
     def __init__(self, cfg: EnvConfig, render_mode: str | None = None) -> None:
         if render_mode not in (None, "rgb_array"):
@@ -123,12 +125,12 @@ class BSSNParallelEnv(ParallelEnv):  # type: ignore[misc]
         from mcec.envs.render import draw_field
 
         s = self._core.state
-        t = int(s.t[0])
+        sc = self.cfg.scenario
         dead = int((~s.alive[0]).sum())
         return draw_field(
             self.cfg, s.node_xy[0], s.energy[0], s.alive[0], s.uav_pos[0],
             [np.array(tr) for tr in self._trails], self._charging,
-            title=f"slot {t}/{self.cfg.scenario.episode_steps}  dead {dead}/{self.cfg.scenario.num_nodes}",
+            title=f"slot {int(s.t[0])}/{sc.episode_steps}  dead {dead}/{sc.num_nodes}",
         )
 
     def close(self) -> None:

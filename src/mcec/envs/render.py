@@ -7,6 +7,7 @@ from collections.abc import Sequence
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from matplotlib.patches import Circle
 from numpy.typing import NDArray
 
 from mcec.config import EnvConfig
@@ -57,8 +58,6 @@ def draw_field(
     return img
 
 
-def _circle(xy: NDArray[np.float64], radius: float, colour: str, filled: bool) -> object:
-    from matplotlib.patches import Circle
-
+def _circle(xy: NDArray[np.float64], radius: float, colour: str, filled: bool) -> Circle:
     return Circle((float(xy[0]), float(xy[1])), radius, fill=filled, color=colour,
                   alpha=0.35 if filled else 0.8, lw=1.0)

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import TYPE_CHECKING, Literal, Protocol, runtime_checkable
+from typing import TYPE_CHECKING, Any, Literal, Protocol, TypeVar, runtime_checkable
 
 import numpy as np
 from numpy.typing import NDArray
@@ -36,14 +36,15 @@ class Policy(Protocol):
         ...
 
 
-PolicyFactory = Callable[..., Policy]
+PolicyFactory = Callable[..., Any]
+_F = TypeVar("_F", bound=PolicyFactory)
 _REGISTRY: dict[str, PolicyFactory] = {}
 
 
-def register(name: str) -> Callable[[PolicyFactory], PolicyFactory]:
+def register(name: str) -> Callable[[_F], _F]:
     """Class decorator: make a controller constructible by name."""
 
-    def deco(factory: PolicyFactory) -> PolicyFactory:
+    def deco(factory: _F) -> _F:
         if name in _REGISTRY:
             raise ValueError(f"controller {name!r} is registered twice")
         _REGISTRY[name] = factory
@@ -66,7 +67,8 @@ def make_policy(name: str, **kwargs: object) -> Policy:
         close = difflib.get_close_matches(name, list(_REGISTRY), n=1)
         hint = f" (did you mean {close[0]!r}?)" if close else ""
         raise ValueError(f"unknown controller {name!r}{hint}; known: {sorted(_REGISTRY)}")
-    return _REGISTRY[name](**kwargs)
+    policy: Policy = _REGISTRY[name](**kwargs)
+    return policy
 
 
 def _load_builtin() -> None:

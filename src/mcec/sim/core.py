@@ -9,13 +9,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 from numpy.typing import NDArray
 
 from mcec.config.schema import EnvConfig
-from mcec.sim import physics
+from mcec.sim import kernel, physics
 from mcec.sim.observation import (
     global_state,
     never_seen,
@@ -23,6 +23,7 @@ from mcec.sim.observation import (
     observe,
     sense,
     state_dim,
+    z_scale,
 )
 from mcec.sim.reward import rewards
 from mcec.sim.rng import counter_innovation, counter_uniform
@@ -63,6 +64,9 @@ EPISODE_METRICS = (
 """Keys of the episode summary emitted when an episode ends."""
 
 
+_INT_METRICS = ("dead_nodes", "collisions", "charging_uavs", "depleted_uavs")
+
+
 @dataclass(frozen=True)
 class StepResult:
     obs: NDArray[np.float32]  # (B, M, obs_dim)
@@ -73,19 +77,38 @@ class StepResult:
     targets: NDArray[np.int64]  # (B, M) node each UAV charged in the slot, -1 for none
 
 
+Backend = Literal["auto", "numpy", "numba"]
+
+
+def resolve_backend(backend: str) -> Literal["numpy", "numba"]:
+    """``auto`` is the compiled kernel where Numba is installed, else the NumPy reference."""
+    if backend == "auto":
+        return "numba" if kernel.AVAILABLE else "numpy"
+    if backend == "numba" and not kernel.AVAILABLE:
+        raise ValueError("backend='numba' needs the numba package (pip install 'mcec[fast]')")
+    if backend not in ("numpy", "numba"):
+        raise ValueError(f"backend must be 'auto', 'numpy' or 'numba', got {backend!r}")
+    return "numba" if backend == "numba" else "numpy"
+
+
 class BatchedCore:
     """B environments of one :class:`EnvConfig`.
 
     Seeding: environment b is seeded with ``seeds[b]``; its episodes (the first and every later
     one) are drawn from ``numpy.random.default_rng(seeds[b])``, so the same seeds give the same
     episodes whatever the batch size.
+
+    Backend: ``numpy`` steps with the pure functions of :mod:`mcec.sim.physics` (the reference);
+    ``numba`` with the fused kernel of :mod:`mcec.sim.kernel`, which computes the same model and
+    agrees with the reference to rounding (checked slot by slot in the tests).
     """
 
-    def __init__(self, cfg: EnvConfig, num_envs: int) -> None:
+    def __init__(self, cfg: EnvConfig, num_envs: int, backend: Backend = "auto") -> None:
         if num_envs < 1:
             raise ValueError(f"num_envs must be >= 1, got {num_envs}")
         self.cfg = cfg
         self.num_envs = num_envs
+        self.backend = resolve_backend(backend)
         sc, uc, cc = cfg.scenario, cfg.uav, cfg.charging
         self.n, self.m = sc.num_nodes, sc.num_uavs
         self.obs_dim = observation_dim(cfg)
@@ -108,7 +131,10 @@ class BatchedCore:
         self._start = self._start_positions()
         self.state = EnvState.zeros(num_envs, self.n, self.m, self._memory_m)
         self._rows = np.arange(num_envs)[:, None]
+        self._cols = np.arange(self.m)[None, :]
+        self._mean_n = np.full(self.n, 1.0 / self.n)
         self._rngs: list[np.random.Generator] = [np.random.default_rng(0)] * num_envs
+        self._params, self._flags = self._kernel_params()
         self._acc: dict[str, NDArray[np.float64]] = {}
         self._reset_accumulators(np.ones(num_envs, dtype=bool))
 
@@ -150,7 +176,7 @@ class BatchedCore:
                 s.node_xy[b] = self._fixed_layout
             s.energy[b] = rng.uniform(nc.initial_energy_min_j, nc.initial_energy_max_j, self.n)
             s.rate_mean[b] = rng.uniform(nc.consumption_min_w, nc.consumption_max_w, self.n)
-            s.key[b] = rng.integers(0, 2**64, dtype=np.uint64)
+            s.key[b] = rng.integers(0, 2**32, dtype=np.uint32)
         s.rate[mask] = s.rate_mean[mask]
         s.alive[mask] = s.energy[mask] > 0.0
         s.uav_pos[mask] = self._start
@@ -159,7 +185,7 @@ class BatchedCore:
         s.seen_step[mask] = never_seen(self.cfg)
         s.seen_energy[mask] = 0.0
         sub = s.select(np.flatnonzero(mask))
-        dx, dy = physics.ground_offsets(sub.uav_pos, sub.node_xy)
+        dx, dy = physics.ground_offsets(sub.uav_pos, sub.node_xy[..., 0], sub.node_xy[..., 1])
         sense(sub, dx * dx + dy * dy, self.cfg.observation.sensing_radius_m, self._memory_m == 1)
         s.seen_energy[mask], s.seen_step[mask] = sub.seen_energy, sub.seen_step
         self._reset_accumulators(mask)
@@ -170,8 +196,70 @@ class BatchedCore:
             self._acc.setdefault(k, np.zeros(self.num_envs))[mask] = 0.0
         self._acc.setdefault("min_energy", np.zeros(self.num_envs))[mask] = np.inf
 
+    def _kernel_params(self) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+        cfg = self.cfg
+        sc, nc, cc, uc, rc, oc = (cfg.scenario, cfg.nodes, cfg.charging, cfg.uav, cfg.reward,
+                                  cfg.observation)
+        p = np.zeros(kernel.NUM_PARAMS)
+        decay = np.exp(-sc.slot_s / nc.consumption_reversion_s)  # as physics.consumption_step
+        p[[kernel.P_DT, kernel.P_AREA, kernel.P_ZLO, kernel.P_ZHI, kernel.P_VMAX]] = (
+            sc.slot_s, sc.area_size_m, self._z_lo, self._z_hi, uc.max_speed_mps)
+        p[[kernel.P_HOVER, kernel.P_RADIUS, kernel.P_GAIN, kernel.P_PT, kernel.P_DELTA]] = (
+            self._hover_speed, cc.radius_m, self._gain, cc.transmit_power_w, cc.delta_m)
+        p[[kernel.P_ALPHA, kernel.P_CAP, kernel.P_P0, kernel.P_PI, kernel.P_UTIP]] = (
+            cc.path_loss_exponent, nc.capacitor_j, uc.blade_profile_power_w, uc.induced_power_w,
+            uc.tip_speed)
+        p[kernel.P_V0] = uc.induced_velocity_mps
+        p[kernel.P_PARASITE] = (  # same left-to-right product as physics.propulsion_power
+            0.5 * uc.fuselage_drag_ratio * uc.air_density * uc.rotor_solidity
+            * uc.rotor_disc_area_m2
+        )
+        p[[kernel.P_DSAFE, kernel.P_SENSE, kernel.P_DECAY, kernel.P_STEPSTD]] = (
+            uc.safe_distance_m, oc.sensing_radius_m, decay,
+            nc.consumption_std_w * np.sqrt(1.0 - decay * decay))
+        p[[kernel.P_CMIN, kernel.P_CMAX, kernel.P_WAVG, kernel.P_LAMBDA, kernel.P_C]] = (
+            nc.consumption_min_w, nc.consumption_max_w, rc.avg_weight, rc.death_penalty,
+            rc.collision_penalty)
+        p[[kernel.P_INV_L, kernel.P_INV_Z, kernel.P_INV_BATT, kernel.P_INV_T]] = (
+            1.0 / sc.area_size_m, 1.0 / z_scale(cfg), 1.0 / uc.battery_j, 1.0 / sc.episode_steps)
+        p[kernel.P_RATE_KBPS] = nc.data_rate_kbps
+        flags = np.zeros(kernel.NUM_FLAGS, dtype=np.int64)
+        flags[kernel.I_FIXED_ALT] = self._fixed_alt
+        flags[kernel.I_REVIVE] = nc.revive_on_charge
+        flags[kernel.I_PROCESS] = kernel.PROCESS_CODE[nc.consumption_process]
+        flags[kernel.I_DEATH_EVENT] = rc.death_mode == "event"
+        flags[kernel.I_GLOBAL] = oc.global_nodes
+        flags[kernel.I_SHARED] = oc.share_memory
+        flags[kernel.I_RELATIVE] = oc.node_frame == "relative"
+        flags[kernel.I_TEAMMATES] = oc.see_teammates and self.m > 1
+        return p, flags
+
     # ----------------------------------------------------------------------------- step
     def step(self, actions: NDArray[np.float64]) -> StepResult:
+        """Advance every environment by one slot of ``scenario.slot_s`` seconds (see
+        :meth:`step_reference` for the order of events)."""
+        if self.backend == "numpy":
+            return self.step_reference(actions)
+        s, b, m = self.state, self.num_envs, self.m
+        obs = np.empty((b, m, self.obs_dim), dtype=np.float32)
+        r = np.empty((b, m))
+        mt = np.empty((b, kernel.NUM_METRICS))
+        targets = np.empty((b, m), dtype=np.int64)
+        kernel.step_kernel(
+            s.node_xy, s.energy, s.alive, s.rate, s.rate_mean, s.uav_pos, s.battery,
+            s.seen_energy, s.seen_step, s.t, s.key, np.ascontiguousarray(actions, np.float64),
+            self._params, self._flags, obs, r, mt, targets,
+        )
+        metrics: dict[str, NDArray[Any]] = dict(zip(SLOT_METRICS, mt.T, strict=True))
+        for k in _INT_METRICS:
+            metrics[k] = metrics[k].astype(np.int64)
+        self._accumulate(r, metrics)
+        alive_n = self.n - metrics["dead_nodes"]
+        terminated = (alive_n == 0) & (not self.cfg.nodes.revive_on_charge)
+        truncated = (s.t >= self.cfg.scenario.episode_steps) & ~terminated
+        return StepResult(obs, r, terminated, truncated, metrics, targets)
+
+    def step_reference(self, actions: NDArray[np.float64]) -> StepResult:
         """Advance every environment by one slot of ``scenario.slot_s`` seconds.
 
         Order within a slot: move (eqs. 5, 6, 13), charge at the new position (eq. 1, section 3.1),
@@ -195,11 +283,13 @@ class BatchedCore:
         disp = s.uav_pos - old
         speed = np.sqrt((disp * disp).sum(axis=2)) * (1.0 / dt)
 
-        dx, dy = physics.ground_offsets(s.uav_pos, s.node_xy)  # (B, M, N)
+        node_x = np.ascontiguousarray(s.node_xy[..., 0])  # contiguous rows: see ground_offsets
+        node_y = np.ascontiguousarray(s.node_xy[..., 1])
+        dx, dy = physics.ground_offsets(s.uav_pos, node_x, node_y)  # (B, M, N)
         dist2 = dx * dx + dy * dy
         nearest = dist2.argmin(axis=2)  # (B, M)
-        near_d = np.sqrt(dist2.min(axis=2))
         rows = self._rows
+        near_d = np.sqrt(dist2[rows, self._cols, nearest])
         near_e = s.energy[rows, nearest]
         takes = s.alive[rows, nearest] | nc.revive_on_charge
         ok = (near_d <= cc.radius_m) & flying & (speed <= self._hover_speed)
@@ -235,7 +325,7 @@ class BatchedCore:
         colliding, pairs = physics.pairwise_collisions(s.uav_pos, airborne, uc.safe_distance_m)
         sense(s, dist2, cfg.observation.sensing_radius_m, self._memory_m == 1)
 
-        mean_e = s.energy.mean(axis=1)
+        mean_e = s.energy @ self._mean_n  # a gemv: faster than .mean(axis=1) for short rows
         r = rewards(mean_e * (1.0 / nc.capacitor_j), newly_dead, dead, colliding, cfg.reward)
         n_charging = charging.sum(axis=1)
         metrics: dict[str, NDArray[Any]] = {
@@ -275,7 +365,7 @@ class BatchedCore:
     # ----------------------------------------------------------------------------- metrics
     def _accumulate(self, r: NDArray[np.float64], mt: dict[str, NDArray[Any]]) -> None:
         a = self._acc
-        a["reward"] += r.mean(axis=1)
+        a["reward"] += r.sum(axis=1) * (1.0 / self.m)
         a["energy"] += mt["avg_residual_energy_j"]
         a["throughput"] += mt["throughput_kbps"]
         a["collisions"] += mt["collisions"]

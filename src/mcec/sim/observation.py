@@ -44,9 +44,9 @@ def sense(state: EnvState, dist2: NDArray[np.float64], radius_m: float, shared: 
     Args:
         dist2: (B, M, N) squared horizontal UAV-node distances, m^2.
     """
-    mask = dist2 <= radius_m * radius_m
+    mask: NDArray[np.bool_] = dist2 <= radius_m * radius_m
     if shared:
-        mask = mask.any(axis=1, keepdims=True)
+        mask = np.any(mask, axis=1, keepdims=True)
     np.copyto(state.seen_energy, state.energy[:, None, :], where=mask)
     np.copyto(state.seen_step, state.t[:, None, None], where=mask)
 
@@ -67,7 +67,7 @@ def observe(
     n = sc.num_nodes
     inv_l = 1.0 / sc.area_size_m
     out = np.empty((b, m, observation_dim(cfg)), dtype=np.float32)
-    np.multiply(state.uav_pos, (inv_l, inv_l, 1.0 / z_scale(cfg)), out=out[..., 0:3])
+    np.multiply(state.uav_pos, np.array((inv_l, inv_l, 1.0 / z_scale(cfg))), out=out[..., 0:3])
     np.multiply(state.battery, 1.0 / cfg.uav.battery_j, out=out[..., 3])
     e_out, age_out = out[..., 4 : 4 + n], out[..., 4 + n : 4 + 2 * n]
     if oc.global_nodes:
@@ -75,8 +75,9 @@ def observe(
         age_out[...] = 0.0
     else:
         np.multiply(state.seen_energy, 1.0 / cfg.nodes.capacitor_j, out=e_out)
-        age = state.t[:, None, None] - state.seen_step
-        np.minimum(age * (1.0 / sc.episode_steps), 1.0, out=age_out)
+        np.subtract(state.t[:, None, None], state.seen_step, out=age_out, casting="unsafe")
+        np.multiply(age_out, 1.0 / sc.episode_steps, out=age_out)
+        np.minimum(age_out, 1.0, out=age_out)
     x_out, y_out = out[..., 4 + 2 * n : 4 + 3 * n], out[..., 4 + 3 * n : 4 + 4 * n]
     if oc.node_frame == "relative":
         if dx is None or dy is None:

@@ -57,10 +57,15 @@ def move(pos: F, vel: F, dt: float, area_m: float, z_min: float, z_max: float) -
     return new
 
 
-def ground_offsets(uav_xy: F, node_xy: F) -> tuple[F, F]:
-    """Node-minus-UAV ground offsets (dx, dy), each (B, M, N), m, from (B, M, 2) and (B, N, 2)."""
-    dx = node_xy[:, None, :, 0] - uav_xy[:, :, 0, None]
-    dy = node_xy[:, None, :, 1] - uav_xy[:, :, 1, None]
+def ground_offsets(uav_pos: F, node_x: F, node_y: F) -> tuple[F, F]:
+    """Node-minus-UAV ground offsets (dx, dy), each (B, M, N), m.
+
+    Args:
+        uav_pos: (B, M, 2 or 3) UAV positions; node_x, node_y: (B, N) node coordinates
+            (contiguous rows: the broadcast's inner axis is then the N nodes).
+    """
+    dx = node_x[:, None, :] - uav_pos[:, :, 0, None]
+    dy = node_y[:, None, :] - uav_pos[:, :, 1, None]
     return dx, dy
 
 
@@ -81,25 +86,14 @@ def assign_charging(nearest: NDArray[np.int64], dist_m: F, ok: Bool) -> NDArray[
     """
     target = np.where(ok, nearest, -1)
     m = target.shape[1]
-    if m > 1:
-        same = (target[:, :, None] == target[:, None, :]) & (target[:, :, None] >= 0)
-        closer = dist_m[:, None, :] < dist_m[:, :, None]  # [b, j, k]: k is closer than j
-        tie = (dist_m[:, None, :] == dist_m[:, :, None]) & _LOWER[m]
-        loses = (same & (closer | tie)).any(axis=2)
-        target = np.where(loses, -1, target)
-    return target
-
-
-class _LowerIndex(dict[int, Bool]):
-    """_LOWER[m][j, k] is True where k < j (cached per team size)."""
-
-    def __missing__(self, m: int) -> Bool:
-        v = np.tril(np.ones((m, m), dtype=bool), k=-1)[None]
-        self[m] = v
-        return v
-
-
-_LOWER = _LowerIndex()
+    loses = np.zeros(target.shape, dtype=bool)
+    for j in range(m):  # pairs of (B,)-vectors, as in pairwise_collisions
+        for k in range(j + 1, m):
+            same = (target[:, j] == target[:, k]) & (target[:, j] >= 0)
+            k_wins = dist_m[:, k] < dist_m[:, j]  # a tie goes to j, the lower index
+            loses[:, j] |= same & k_wins
+            loses[:, k] |= same & ~k_wins
+    return np.where(loses, -1, target)
 
 
 def node_energy_update(energy: F, alive: Bool, charge_j: F, rate_w: F, dt: float,
@@ -113,10 +107,7 @@ def node_energy_update(energy: F, alive: Bool, charge_j: F, rate_w: F, dt: float
         (new energy (B, N), new alive (B, N), stored charge (B, N)): the charge that entered the
         capacitor, i.e. ``charge_j`` less what overflowed E_cap.
     """
-    if revive:
-        active = np.ones_like(alive)
-    else:
-        active = alive
+    active = np.ones_like(alive) if revive else alive
     gross = energy + charge_j - rate_w * dt
     new = np.clip(gross, 0.0, capacitor_j)
     overflow = np.maximum(gross - capacitor_j, 0.0)
@@ -146,7 +137,9 @@ def consumption_step(rate_w: F, mean_w: F, noise: F, process: str, dt: float,
     return np.minimum(np.maximum(nxt, lo), hi)
 
 
-def pairwise_collisions(pos: F, active: Bool, safe_distance_m: float) -> tuple[Bool, NDArray[np.int64]]:
+def pairwise_collisions(
+    pos: F, active: Bool, safe_distance_m: float
+) -> tuple[Bool, NDArray[np.int64]]:
     """Eqs. (4), (14c): UAVs closer than or at D_safe.
 
     Args:
@@ -154,12 +147,20 @@ def pairwise_collisions(pos: F, active: Bool, safe_distance_m: float) -> tuple[B
     Returns:
         (per-UAV flag (B, M): within D_safe of another, colliding pairs per environment (B,)).
     """
-    d = pos[:, :, None, :] - pos[:, None, :, :]
-    dist2 = np.einsum("bjkc,bjkc->bjk", d, d)
-    m = pos.shape[1]
-    close = (dist2 <= safe_distance_m**2) & ~np.eye(m, dtype=bool)[None]
-    close &= active[:, :, None] & active[:, None, :]
-    return close.any(axis=2), close.sum(axis=(1, 2)) // 2
+    b, m, _ = pos.shape
+    flag = np.zeros((b, m), dtype=bool)
+    pairs = np.zeros(b, dtype=np.int64)
+    limit = safe_distance_m * safe_distance_m
+    # A loop over the M(M-1)/2 pairs of (B,)-vectors: a (B, M, M) broadcast has an inner axis of
+    # length M, which numpy walks at ~30 ns per row.
+    for j in range(m):
+        for k in range(j + 1, m):
+            d = pos[:, j] - pos[:, k]
+            close = ((d * d).sum(axis=1) <= limit) & active[:, j] & active[:, k]
+            flag[:, j] |= close
+            flag[:, k] |= close
+            pairs += close
+    return flag, pairs
 
 
 def jain_fairness(energy: F) -> F:

@@ -1,0 +1,302 @@
+"""A fused, compiled slot: the same model as the NumPy reference, in one pass per environment.
+
+:meth:`mcec.sim.core.BatchedCore.step` runs either the NumPy reference (pure functions of
+:mod:`mcec.sim.physics` over batched arrays, the readable specification) or this kernel, which
+does the same arithmetic environment by environment, UAV by UAV, node by node, compiled by Numba.
+NumPy's cost is per call (about a microsecond for each of ~150 array operations a slot), which
+dominates at small batches; the kernel has no such cost. ``tests/sim/test_kernel.py`` checks the
+two against each other slot by slot.
+
+Numba is optional: without it (``sim.backend: auto``) the NumPy reference runs.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+try:
+    from numba import njit, prange
+
+    AVAILABLE = True
+except ImportError:  # pragma: no cover - exercised only where numba is missing
+    AVAILABLE = False
+
+# Indices into the float parameter vector (see BatchedCore._kernel_params).
+(P_DT, P_AREA, P_ZLO, P_ZHI, P_VMAX, P_HOVER, P_RADIUS, P_GAIN, P_PT, P_DELTA, P_ALPHA, P_CAP,
+ P_P0, P_PI, P_UTIP, P_V0, P_PARASITE, P_DSAFE, P_SENSE, P_DECAY, P_STEPSTD, P_CMIN, P_CMAX,
+ P_WAVG, P_LAMBDA, P_C, P_INV_L, P_INV_Z, P_INV_BATT, P_INV_T, P_RATE_KBPS) = range(31)
+NUM_PARAMS = 31
+# Integer flags.
+(I_FIXED_ALT, I_REVIVE, I_PROCESS, I_DEATH_EVENT, I_GLOBAL, I_SHARED, I_RELATIVE,
+ I_TEAMMATES) = range(8)
+NUM_FLAGS = 8
+PROCESS_CODE = {"ou": 0, "constant": 1, "iid": 2}
+# Columns of the metrics output, in SLOT_METRICS order.
+NUM_METRICS = 12
+
+
+def _lowbias32(x: int) -> int:
+    x &= 0xFFFFFFFF
+    x ^= x >> 16
+    x = (x * 0x7FEB352D) & 0xFFFFFFFF
+    x ^= x >> 15
+    x = (x * 0x846CA68B) & 0xFFFFFFFF
+    x ^= x >> 16
+    return x
+
+
+def _step(
+    node_xy: Any, energy: Any, alive: Any, rate: Any, rate_mean: Any, uav_pos: Any,
+    battery: Any, seen_energy: Any, seen_step: Any, t: Any, key: Any, actions: Any, p: Any,
+    flags: Any, obs: Any, rewards: Any, metrics: Any, targets: Any, num_chunks: int,
+) -> None:
+    b_n, n = energy.shape
+    m = uav_pos.shape[1]
+    chunk = (b_n + num_chunks - 1) // num_chunks
+    for ch in prange(num_chunks):
+        _step_range(ch * chunk, min(b_n, (ch + 1) * chunk), n, m, node_xy, energy, alive, rate,
+                    rate_mean, uav_pos, battery, seen_energy, seen_step, t, key, actions, p,
+                    flags, obs, rewards, metrics, targets)
+
+
+def _step_range(
+    lo: int, hi: int, n: int, m: int, node_xy: Any, energy: Any, alive: Any, rate: Any,
+    rate_mean: Any, uav_pos: Any, battery: Any, seen_energy: Any, seen_step: Any, t: Any,
+    key: Any, actions: Any, p: Any, flags: Any, obs: Any, rewards: Any, metrics: Any,
+    targets: Any,
+) -> None:
+    dt = p[P_DT]
+    new_pos = np.empty((m, 3))
+    speed = np.empty(m)
+    flying = np.empty(m, dtype=np.bool_)
+    nearest = np.empty(m, dtype=np.int64)
+    near_d = np.empty(m)
+    dx = np.empty((m, n))
+    dy = np.empty((m, n))
+    d2 = np.empty((m, n))
+    charge = np.zeros(n)
+    colliding = np.empty(m, dtype=np.bool_)
+    v = np.empty(3)
+    mask32 = 0xFFFFFFFF
+    for b in range(lo, hi):
+        # -- move: eqs. (5), (6), (12), (13)
+        for j in range(m):
+            flying[j] = battery[b, j] > 0.0
+            for c in range(3):
+                v[c] = min(max(actions[b, j, c], -1.0), 1.0) * p[P_VMAX]
+            if flags[I_FIXED_ALT]:
+                v[2] = 0.0
+            sp = math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
+            scale = min(1.0, p[P_VMAX] / max(sp, 1e-12))
+            sq = 0.0
+            for c in range(3):
+                vc = v[c] * scale if flying[j] else 0.0
+                q = uav_pos[b, j, c] + vc * dt
+                lo_c, hi_c = (0.0, p[P_AREA]) if c < 2 else (p[P_ZLO], p[P_ZHI])
+                q = min(max(q, lo_c), hi_c)
+                new_pos[j, c] = q
+                disp = q - uav_pos[b, j, c]
+                sq += disp * disp
+            speed[j] = math.sqrt(sq) * (1.0 / dt)
+            for c in range(3):
+                uav_pos[b, j, c] = new_pos[j, c]
+        # -- charging: eq. (1), one-to-one (section 3.1)
+        for j in range(m):
+            best = np.inf
+            arg = 0
+            for i in range(n):
+                ox = node_xy[b, i, 0] - uav_pos[b, j, 0]
+                oy = node_xy[b, i, 1] - uav_pos[b, j, 1]
+                dx[j, i] = ox
+                dy[j, i] = oy
+                dd = ox * ox + oy * oy
+                d2[j, i] = dd
+                if dd < best:
+                    best = dd
+                    arg = i
+            nearest[j] = arg
+            near_d[j] = math.sqrt(best)
+            i = arg
+            ok = near_d[j] <= p[P_RADIUS] and flying[j] and speed[j] <= p[P_HOVER]
+            ok = ok and (alive[b, i] or flags[I_REVIVE]) and energy[b, i] < p[P_CAP]
+            targets[b, j] = arg if ok else -1
+        for j in range(m):
+            for k in range(j + 1, m):
+                tj, tk = targets[b, j], targets[b, k]
+                if tj >= 0 and tj == tk:
+                    if near_d[k] < near_d[j]:
+                        targets[b, j] = -1
+                    else:
+                        targets[b, k] = -1
+        for i in range(n):
+            charge[i] = 0.0
+        n_charging = 0
+        for j in range(m):
+            if targets[b, j] >= 0:
+                z = uav_pos[b, j, 2]
+                d3 = math.sqrt(near_d[j] * near_d[j] + z * z)
+                p_r = p[P_GAIN] * p[P_PT] / (d3 + p[P_DELTA]) ** p[P_ALPHA]
+                charge[targets[b, j]] = p_r * dt
+                n_charging += 1
+        # -- node energy and deaths: eq. (3)
+        newly_dead = 0
+        alive_n = 0
+        stored_sum = 0.0
+        for i in range(n):
+            active = alive[b, i] or flags[I_REVIVE]
+            was = alive[b, i]
+            gross = energy[b, i] + charge[i] - rate[b, i] * dt
+            new = min(max(gross, 0.0), p[P_CAP])
+            if active:
+                overflow = max(gross - p[P_CAP], 0.0)
+                stored_sum += charge[i] - min(overflow, charge[i])
+            else:
+                new = 0.0
+            energy[b, i] = new
+            alive[b, i] = new > 0.0
+            if alive[b, i]:
+                alive_n += 1
+            elif was:
+                newly_dead += 1
+        # -- UAV battery: propulsion (Zeng et al. 2019) + transmitter
+        spent_sum = 0.0
+        for j in range(m):
+            vs = speed[j]
+            v2 = vs * vs
+            blade = p[P_P0] * (1.0 + 3.0 * v2 / p[P_UTIP] ** 2)
+            induced = p[P_PI] * math.sqrt(
+                math.sqrt(1.0 + v2 * v2 / (4.0 * p[P_V0] ** 4)) - v2 / (2.0 * p[P_V0] ** 2)
+            )
+            power = blade + induced + p[P_PARASITE] * v2 * vs
+            if targets[b, j] >= 0:
+                power += p[P_PT]
+            spent = min(power * dt * (1.0 if flying[j] else 0.0), battery[b, j])
+            battery[b, j] = battery[b, j] - spent
+            spent_sum += spent
+        # -- next slot's consumption rate (section 5.1), counter-based noise (mcec.sim.rng)
+        t[b] += 1
+        base = ((((t[b] * n) & mask32) * 0x9E3779B9) & mask32) + key[b]
+        for i in range(n):
+            if flags[I_PROCESS] == 1:
+                rate[b, i] = rate_mean[b, i]
+                continue
+            h = _lowbias32_jit(base + ((i * 0x9E3779B9) & mask32))
+            u = (h + 0.5) * (1.0 / 4294967296.0)
+            if flags[I_PROCESS] == 2:
+                rate[b, i] = p[P_CMIN] + (p[P_CMAX] - p[P_CMIN]) * u
+            else:
+                xi = (u - 0.5) * math.sqrt(12.0)
+                mu = rate_mean[b, i]
+                nxt = mu + (rate[b, i] - mu) * p[P_DECAY] + p[P_STEPSTD] * xi
+                rate[b, i] = min(max(nxt, p[P_CMIN]), p[P_CMAX])
+        # -- collisions: eqs. (4), (14c)
+        pairs = 0
+        depleted = 0
+        for j in range(m):
+            colliding[j] = False
+        for j in range(m):
+            if not battery[b, j] > 0.0:
+                depleted += 1
+                continue
+            for k in range(j + 1, m):
+                if not battery[b, k] > 0.0:
+                    continue
+                sq = 0.0
+                for c in range(3):
+                    dd = uav_pos[b, j, c] - uav_pos[b, k, c]
+                    sq += dd * dd
+                if sq <= p[P_DSAFE] * p[P_DSAFE]:
+                    colliding[j] = True
+                    colliding[k] = True
+                    pairs += 1
+        # -- sensing (eq. 11): exact readings within the sensing radius
+        r2 = p[P_SENSE] * p[P_SENSE]
+        for j in range(m):
+            jm = 0 if flags[I_SHARED] else j
+            for i in range(n):
+                if d2[j, i] <= r2:
+                    seen_energy[b, jm, i] = energy[b, i]
+                    seen_step[b, jm, i] = t[b]
+        # -- metrics and reward: eq. (14)
+        s1 = 0.0
+        s2 = 0.0
+        emin = np.inf
+        for i in range(n):
+            e = energy[b, i]
+            s1 += e
+            s2 += e * e
+            emin = min(emin, e)
+        mean_e = s1 * (1.0 / n)
+        dead = n - alive_n
+        count = newly_dead if flags[I_DEATH_EVENT] else dead
+        team = p[P_WAVG] * (mean_e * (1.0 / p[P_CAP])) - p[P_LAMBDA] * count
+        for j in range(m):
+            rewards[b, j] = team - (p[P_C] if colliding[j] else 0.0)
+        metrics[b, 0] = mean_e
+        metrics[b, 1] = emin
+        metrics[b, 2] = dead
+        metrics[b, 3] = alive_n * (1.0 / n)
+        metrics[b, 4] = alive_n * p[P_RATE_KBPS]
+        metrics[b, 5] = pairs
+        metrics[b, 6] = stored_sum
+        metrics[b, 7] = p[P_PT] * dt * n_charging
+        metrics[b, 8] = spent_sum
+        metrics[b, 9] = n_charging
+        metrics[b, 10] = depleted
+        metrics[b, 11] = s1 * s1 / (n * s2) if s2 > 0 else 1.0
+        # -- observation (eq. 11); layout of mcec.sim.observation.observation_dim
+        for j in range(m):
+            jm = 0 if flags[I_SHARED] else j
+            obs[b, j, 0] = uav_pos[b, j, 0] * p[P_INV_L]
+            obs[b, j, 1] = uav_pos[b, j, 1] * p[P_INV_L]
+            obs[b, j, 2] = uav_pos[b, j, 2] * p[P_INV_Z]
+            obs[b, j, 3] = battery[b, j] * p[P_INV_BATT]
+            for i in range(n):
+                if flags[I_GLOBAL]:
+                    obs[b, j, 4 + i] = energy[b, i] * (1.0 / p[P_CAP])
+                    obs[b, j, 4 + n + i] = 0.0
+                else:
+                    obs[b, j, 4 + i] = seen_energy[b, jm, i] * (1.0 / p[P_CAP])
+                    age = (t[b] - seen_step[b, jm, i]) * p[P_INV_T]
+                    obs[b, j, 4 + n + i] = min(age, 1.0)
+                if flags[I_RELATIVE]:
+                    obs[b, j, 4 + 2 * n + i] = dx[j, i] * p[P_INV_L]
+                    obs[b, j, 4 + 3 * n + i] = dy[j, i] * p[P_INV_L]
+                else:
+                    obs[b, j, 4 + 2 * n + i] = node_xy[b, i, 0] * p[P_INV_L]
+                    obs[b, j, 4 + 3 * n + i] = node_xy[b, i, 1] * p[P_INV_L]
+            if flags[I_TEAMMATES]:
+                col = 4 + 4 * n
+                for k in range(m):
+                    if k != j:
+                        obs[b, j, col] = (uav_pos[b, k, 0] - uav_pos[b, j, 0]) * p[P_INV_L]
+                        obs[b, j, col + 1] = (uav_pos[b, k, 1] - uav_pos[b, j, 1]) * p[P_INV_L]
+                        col += 2
+
+
+PARALLEL_MIN_ENVS = 256
+"""Batches at least this large run the kernel in chunks on all of Numba's threads."""
+
+_lowbias32_jit: Any = _lowbias32
+step_serial: Any = None
+step_parallel: Any = None
+if AVAILABLE:
+    _lowbias32_jit = njit(cache=True, nogil=True)(_lowbias32)
+    _step_range = njit(cache=True, nogil=True)(_step_range)
+    step_serial = njit(cache=True, nogil=True)(_step)
+    step_parallel = njit(cache=True, nogil=True, parallel=True)(_step)
+
+
+def step_kernel(*args: Any) -> None:
+    """Run the fused slot over all environments (arguments as :func:`_step`, less the chunks)."""
+    import numba
+
+    b = args[1].shape[0]
+    threads = numba.get_num_threads()
+    if b >= PARALLEL_MIN_ENVS and threads > 1:
+        step_parallel(*args, threads)
+    else:
+        step_serial(*args, 1)
