@@ -158,8 +158,12 @@ def _format(model: type[BaseModel], exc: ValidationError, prefix: str) -> str:
         if isinstance(value, float) and not math.isfinite(value):
             shown = f" (got {value})"
         msg = err["msg"].removeprefix("Value error, ")
-        if not dotted:  # a cross-field rule: its message starts with the dotted field
-            lines.append(msg)
+        head, sep, rest = msg.partition(": ")
+        if sep and err["type"] == "value_error":
+            # A cross-field rule: its message starts with the field it is about, relative to the
+            # model that checks it (or already dotted, for rules of the whole EnvConfig).
+            field = head if "." in head or not dotted else f"{dotted}.{head}"
+            lines.append(f"{field}: {rest}")
             continue
         lines.append(f"{dotted}: {msg}{shown}")
     return "invalid configuration:\n  " + "\n  ".join(lines)

@@ -64,11 +64,11 @@ class NodeConfig(_Frozen):
     @model_validator(mode="after")
     def _ranges(self) -> NodeConfig:
         if self.initial_energy_min_j > self.initial_energy_max_j:
-            raise ValueError("initial_energy_min_j must not exceed initial_energy_max_j")
+            raise ValueError("initial_energy_min_j: must not exceed initial_energy_max_j")
         if self.initial_energy_max_j > self.capacitor_j:
-            raise ValueError("initial_energy_max_j must not exceed capacitor_j")
+            raise ValueError("initial_energy_max_j: must not exceed capacitor_j")
         if self.consumption_min_w > self.consumption_max_w:
-            raise ValueError("consumption_min_w must not exceed consumption_max_w")
+            raise ValueError("consumption_min_w: must not exceed consumption_max_w")
         return self
 
 
@@ -161,11 +161,11 @@ class UAVConfig(_Frozen):
     @model_validator(mode="after")
     def _altitudes(self) -> UAVConfig:
         if self.min_altitude_m > self.max_altitude_m:
-            raise ValueError("min_altitude_m must not exceed max_altitude_m")
+            raise ValueError("min_altitude_m: must not exceed max_altitude_m")
         if self.altitude_mode == "free" and not (
             self.min_altitude_m <= self.altitude_m <= self.max_altitude_m
         ):
-            raise ValueError("altitude_m must lie in [min_altitude_m, max_altitude_m]")
+            raise ValueError("altitude_m: must lie in [min_altitude_m, max_altitude_m]")
         return self
 
 
@@ -183,7 +183,9 @@ class RewardConfig(_Frozen):
     @model_validator(mode="after")
     def _c_ge_lambda(self) -> RewardConfig:
         if self.collision_penalty < self.death_penalty:
-            raise ValueError("collision_penalty (C) must be >= death_penalty (lambda), section 4.1")
+            raise ValueError(
+                "collision_penalty: C must be >= death_penalty (lambda), section 4.1"
+            )
         return self
 
 
@@ -227,6 +229,15 @@ class EnvConfig(_Frozen):
             raise ValueError("observation.sensing_radius_m: exceeds the area's diagonal")
         if self.uav.start_spacing_m * self.scenario.num_uavs > area * math.pi:
             raise ValueError("uav.start_spacing_m: the start ring does not fit in the area")
+        if self.uav.altitude_mode == "free":
+            lowest = self.uav.min_altitude_m + self.charging.delta_m
+            alpha = self.charging.path_loss_exponent
+            peak = self.charging.gain(self.uav.altitude_m) / lowest**alpha
+            if peak > 1.0:
+                raise ValueError(
+                    "uav.min_altitude_m: at this altitude eq. (1) would receive more than "
+                    "charging.transmit_power_w"
+                )
         return self
 
     @property

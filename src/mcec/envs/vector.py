@@ -3,9 +3,9 @@
 Autoreset: same-step. When environment b ends (terminated or truncated) in :meth:`BSSNVecEnv.step`,
 the returned observation of b is already the first of its next episode; the last observation and
 state of the ended episode are in ``infos["final_observation"]`` and ``infos["final_state"]``
-(arrays for all environments: where an environment did not end they equal the returned ones), and
-the ended episode's summary is in ``infos["episode"]`` with ``infos["episode_done"]`` marking which
-rows are valid. Trainers store ``final_observation`` as the next observation and bootstrap on
+(arrays for all environments; where no environment ended they may be the very arrays returned),
+and the ended episode's summary is in ``infos["episode"]`` with ``infos["episode_done"]`` marking
+which rows are valid. Trainers store ``final_observation`` as the next observation and bootstrap on
 truncation, not on termination.
 """
 
@@ -84,9 +84,9 @@ class BSSNVecEnv:
 
         ``seed``: environment b is seeded with ``seed + b`` (an int), ``seed[b]`` (a sequence), or
         fresh entropy (None). With ``mask``, only the masked environments are re-seeded (when a
-        seed is given) and reset.
+        seed is given) and reset; the very first reset always starts every environment.
         """
-        if mask is None:
+        if mask is None or self._needs_reset:  # the first reset starts every environment
             mask = np.ones(self.num_envs, dtype=bool)
         else:
             mask = np.asarray(mask, dtype=bool)

@@ -132,8 +132,7 @@ class BatchedCore:
         self.state = EnvState.zeros(num_envs, self.n, self.m, self._memory_m)
         self._rows = np.arange(num_envs)[:, None]
         self._cols = np.arange(self.m)[None, :]
-        self._mean_n = np.full(self.n, 1.0 / self.n)
-        self._rngs: list[np.random.Generator] = [np.random.default_rng(0)] * num_envs
+        self._rngs = [np.random.default_rng() for _ in range(num_envs)]  # until seed() is called
         self._params, self._flags = self._kernel_params()
         self._acc: dict[str, NDArray[np.float64]] = {}
         self._reset_accumulators(np.ones(num_envs, dtype=bool))
@@ -176,7 +175,7 @@ class BatchedCore:
                 s.node_xy[b] = self._fixed_layout
             s.energy[b] = rng.uniform(nc.initial_energy_min_j, nc.initial_energy_max_j, self.n)
             s.rate_mean[b] = rng.uniform(nc.consumption_min_w, nc.consumption_max_w, self.n)
-            s.key[b] = rng.integers(0, 2**32, dtype=np.uint32)
+            s.key[b] = rng.integers(0, 2**64, dtype=np.uint64)
         s.rate[mask] = s.rate_mean[mask]
         s.alive[mask] = s.energy[mask] > 0.0
         s.uav_pos[mask] = self._start
@@ -299,9 +298,14 @@ class BatchedCore:
         d3 = np.sqrt(near_d * near_d + s.uav_pos[..., 2] ** 2)
         p_r = physics.received_power(d3, self._gain, cc.transmit_power_w, cc.delta_m,
                                      cc.path_loss_exponent)
+        power = physics.propulsion_power(speed, **self._prop) + cc.transmit_power_w * charging
+        cost = power * dt * flying
+        spent = np.minimum(cost, s.battery)
+        # A battery that runs dry within the slot powers only that fraction of it, charging too.
+        powered = np.where(cost > 0.0, spent / np.maximum(cost, 1e-300), 0.0)
         # Scatter each winner's energy onto its node; non-chargers write to a spare column N.
         buf = np.zeros((self.num_envs, n + 1))
-        buf[rows, np.where(charging, target, n)] = p_r * dt
+        buf[rows, np.where(charging, target, n)] = p_r * dt * powered
         charge = buf[:, :n]
 
         was_alive = s.alive
@@ -313,9 +317,6 @@ class BatchedCore:
             (was_alive & ~s.alive).sum(axis=1)
         )
         dead = n - alive_n
-
-        power = physics.propulsion_power(speed, **self._prop) + cc.transmit_power_w * charging
-        spent = np.minimum(power * dt * flying, s.battery)
         s.battery = s.battery - spent
 
         s.t = s.t + 1
@@ -325,7 +326,7 @@ class BatchedCore:
         colliding, pairs = physics.pairwise_collisions(s.uav_pos, airborne, uc.safe_distance_m)
         sense(s, dist2, cfg.observation.sensing_radius_m, self._memory_m == 1)
 
-        mean_e = s.energy @ self._mean_n  # a gemv: faster than .mean(axis=1) for short rows
+        mean_e = s.energy.mean(axis=1)  # row by row: the same result whatever the batch
         r = rewards(mean_e * (1.0 / nc.capacitor_j), newly_dead, dead, colliding, cfg.reward)
         n_charging = charging.sum(axis=1)
         metrics: dict[str, NDArray[Any]] = {
@@ -336,7 +337,7 @@ class BatchedCore:
             "throughput_kbps": alive_n * nc.data_rate_kbps,
             "collisions": pairs,
             "energy_delivered_j": stored.sum(axis=1),
-            "energy_transmitted_j": (cc.transmit_power_w * dt) * n_charging,
+            "energy_transmitted_j": (cc.transmit_power_w * dt) * (charging * powered).sum(axis=1),
             "uav_energy_spent_j": spent.sum(axis=1),
             "charging_uavs": n_charging,
             "depleted_uavs": self.m - airborne.sum(axis=1),
@@ -351,7 +352,7 @@ class BatchedCore:
     def _next_rate(self) -> NDArray[np.float64]:
         nc, s = self.cfg.nodes, self.state
         if nc.consumption_process == "constant":
-            return s.rate_mean
+            return s.rate_mean.copy()
         if nc.consumption_process == "iid":
             noise = counter_uniform(s.key, s.t, self.n)
         else:

@@ -17,6 +17,8 @@ from typing import Any
 
 import numpy as np
 
+from mcec.sim.rng import GOLDEN
+
 try:
     from numba import njit, prange
 
@@ -38,14 +40,13 @@ PROCESS_CODE = {"ou": 0, "constant": 1, "iid": 2}
 NUM_METRICS = 12
 
 
-def _lowbias32(x: int) -> int:
-    x &= 0xFFFFFFFF
-    x ^= x >> 16
-    x = (x * 0x7FEB352D) & 0xFFFFFFFF
-    x ^= x >> 15
-    x = (x * 0x846CA68B) & 0xFFFFFFFF
-    x ^= x >> 16
-    return x
+def _mix64(x: Any) -> Any:
+    """SplitMix64's output function on a uint64 (as :func:`mcec.sim.rng.mix64`)."""
+    x = x ^ (x >> np.uint64(30))
+    x = x * np.uint64(0xBF58476D1CE4E5B9)
+    x = x ^ (x >> np.uint64(27))
+    x = x * np.uint64(0x94D049BB133111EB)
+    return x ^ (x >> np.uint64(31))
 
 
 def _step(
@@ -80,7 +81,6 @@ def _step_range(
     charge = np.zeros(n)
     colliding = np.empty(m, dtype=np.bool_)
     v = np.empty(3)
-    mask32 = 0xFFFFFFFF
     for b in range(lo, hi):
         # -- move: eqs. (5), (6), (12), (13)
         for j in range(m):
@@ -134,13 +134,32 @@ def _step_range(
         for i in range(n):
             charge[i] = 0.0
         n_charging = 0
+        transmitted = 0.0
+        spent_sum = 0.0
         for j in range(m):
+            # UAV battery: propulsion (Zeng et al. 2019) + transmitter; a battery that runs dry
+            # within the slot powers only that fraction of it, charging too.
+            vs = speed[j]
+            v2 = vs * vs
+            blade = p[P_P0] * (1.0 + 3.0 * v2 / p[P_UTIP] ** 2)
+            induced = p[P_PI] * math.sqrt(
+                math.sqrt(1.0 + v2 * v2 / (4.0 * p[P_V0] ** 4)) - v2 / (2.0 * p[P_V0] ** 2)
+            )
+            power = blade + induced + p[P_PARASITE] * v2 * vs
+            if targets[b, j] >= 0:
+                power += p[P_PT]
+            cost = power * dt * (1.0 if flying[j] else 0.0)
+            spent = min(cost, battery[b, j])
+            powered = spent / max(cost, 1e-300) if cost > 0.0 else 0.0
+            battery[b, j] = battery[b, j] - spent
+            spent_sum += spent
             if targets[b, j] >= 0:
                 z = uav_pos[b, j, 2]
                 d3 = math.sqrt(near_d[j] * near_d[j] + z * z)
                 p_r = p[P_GAIN] * p[P_PT] / (d3 + p[P_DELTA]) ** p[P_ALPHA]
-                charge[targets[b, j]] = p_r * dt
+                charge[targets[b, j]] = p_r * dt * powered
                 n_charging += 1
+                transmitted += powered
         # -- node energy and deaths: eq. (3)
         newly_dead = 0
         alive_n = 0
@@ -161,30 +180,16 @@ def _step_range(
                 alive_n += 1
             elif was:
                 newly_dead += 1
-        # -- UAV battery: propulsion (Zeng et al. 2019) + transmitter
-        spent_sum = 0.0
-        for j in range(m):
-            vs = speed[j]
-            v2 = vs * vs
-            blade = p[P_P0] * (1.0 + 3.0 * v2 / p[P_UTIP] ** 2)
-            induced = p[P_PI] * math.sqrt(
-                math.sqrt(1.0 + v2 * v2 / (4.0 * p[P_V0] ** 4)) - v2 / (2.0 * p[P_V0] ** 2)
-            )
-            power = blade + induced + p[P_PARASITE] * v2 * vs
-            if targets[b, j] >= 0:
-                power += p[P_PT]
-            spent = min(power * dt * (1.0 if flying[j] else 0.0), battery[b, j])
-            battery[b, j] = battery[b, j] - spent
-            spent_sum += spent
         # -- next slot's consumption rate (section 5.1), counter-based noise (mcec.sim.rng)
         t[b] += 1
-        base = ((((t[b] * n) & mask32) * 0x9E3779B9) & mask32) + key[b]
+        base = np.uint64(t[b]) * np.uint64(n)
         for i in range(n):
             if flags[I_PROCESS] == 1:
                 rate[b, i] = rate_mean[b, i]
                 continue
-            h = _lowbias32_jit(base + ((i * 0x9E3779B9) & mask32))
-            u = (h + 0.5) * (1.0 / 4294967296.0)
+            counter = base + np.uint64(i + 1)
+            h = _mix64_jit(key[b] + counter * np.uint64(GOLDEN))
+            u = (float(h >> np.uint64(11)) + 0.5) * (1.0 / 9007199254740992.0)
             if flags[I_PROCESS] == 2:
                 rate[b, i] = p[P_CMIN] + (p[P_CMAX] - p[P_CMIN]) * u
             else:
@@ -242,7 +247,7 @@ def _step_range(
         metrics[b, 4] = alive_n * p[P_RATE_KBPS]
         metrics[b, 5] = pairs
         metrics[b, 6] = stored_sum
-        metrics[b, 7] = p[P_PT] * dt * n_charging
+        metrics[b, 7] = p[P_PT] * dt * transmitted
         metrics[b, 8] = spent_sum
         metrics[b, 9] = n_charging
         metrics[b, 10] = depleted
@@ -280,11 +285,11 @@ def _step_range(
 PARALLEL_MIN_ENVS = 256
 """Batches at least this large run the kernel in chunks on all of Numba's threads."""
 
-_lowbias32_jit: Any = _lowbias32
+_mix64_jit: Any = _mix64
 step_serial: Any = None
 step_parallel: Any = None
 if AVAILABLE:
-    _lowbias32_jit = njit(cache=True, nogil=True)(_lowbias32)
+    _mix64_jit = njit(cache=True, nogil=True)(_mix64)
     _step_range = njit(cache=True, nogil=True)(_step_range)
     step_serial = njit(cache=True, nogil=True)(_step)
     step_parallel = njit(cache=True, nogil=True, parallel=True)(_step)

@@ -1,59 +1,61 @@
 """Counter-based random numbers: a pure function of (environment key, slot, index).
 
-Each environment owns a 32-bit key, drawn from its own ``numpy.random.Generator`` at reset. The
-per-slot noise of the consumption process is ``hash(key, t * N + i)``, so stepping B environments
-in one batch gives exactly the numbers each would get alone, with no Python loop over
-environments and no generator state to carry between slots (the idea of JAX's keys).
-
-The mixer is Wellons' ``lowbias32`` integer hash (bias 0.17 on his avalanche test), applied to
-the Weyl sequence ``key + counter * 0x9E3779B9``. 32-bit words keep the batched hash cheap; the
-2**32 counters per key cover N * T = 20,000 draws per episode many times over.
+Each environment owns a 64-bit key, drawn from its own ``numpy.random.Generator`` at reset. The
+per-slot noise of the consumption process is word ``t * N + i`` of the SplitMix64 stream seeded
+with that key (Steele, Lea, Flood 2014: ``mix64(key + (counter + 1) * golden)``), so stepping B
+environments in one batch gives exactly the numbers each would get alone, with no Python loop over
+environments and no generator state to carry between slots (the idea of JAX's keys). Two keys give
+overlapping streams only if they differ by a multiple of the golden gamma smaller than the
+episode's N * T draws: with 64-bit keys, a chance of about N * T / 2**64 per pair.
 """
 
 from __future__ import annotations
 
+from typing import cast
+
 import numpy as np
 from numpy.typing import NDArray
 
-_WEYL = np.uint32(0x9E3779B9)
-_M1 = np.uint32(0x7FEB352D)
-_M2 = np.uint32(0x846CA68B)
-_S16, _S15 = np.uint32(16), np.uint32(15)
-_INV_2_32 = 1.0 / 4294967296.0
+GOLDEN = 0x9E3779B97F4A7C15
+_GOLDEN = np.uint64(GOLDEN)
+_M1 = np.uint64(0xBF58476D1CE4E5B9)
+_M2 = np.uint64(0x94D049BB133111EB)
+_S30, _S27, _S31, _S11 = np.uint64(30), np.uint64(27), np.uint64(31), np.uint64(11)
+_INV_2_53 = 1.0 / 9007199254740992.0
 _SQRT12 = float(np.sqrt(12.0))
 
 
-def lowbias32(x: NDArray[np.uint32]) -> NDArray[np.uint32]:
-    """Wellons' lowbias32 integer hash, elementwise; wraps modulo 2**32."""
-    x = x ^ (x >> _S16)
+def mix64(x: NDArray[np.uint64]) -> NDArray[np.uint64]:
+    """SplitMix64's output function, elementwise; wraps modulo 2**64."""
+    x = x ^ (x >> _S30)
     x = x * _M1
-    x = x ^ (x >> _S15)
+    x = x ^ (x >> _S27)
     x = x * _M2
-    return x ^ (x >> _S16)
+    return x ^ (x >> _S31)
 
 
-def counter_bits(keys: NDArray[np.uint32], t: NDArray[np.int64], n: int) -> NDArray[np.uint32]:
-    """32 random bits for each (environment b, index i) at slot ``t[b]``.
+def counter_bits(keys: NDArray[np.uint64], t: NDArray[np.int64], n: int) -> NDArray[np.uint64]:
+    """64 random bits for each (environment b, index i) at slot ``t[b]``.
 
     Args:
         keys: (B,) per-environment keys.
         t: (B,) slot counters.
         n: indices per environment.
     Returns:
-        (B, n) uint32.
+        (B, n) uint64: SplitMix64 word ``t[b] * n + i`` of the stream seeded with ``keys[b]``.
     """
-    base = (t * n).astype(np.uint32) * _WEYL + keys  # (B,)
-    offs = np.arange(n, dtype=np.uint32) * _WEYL
-    return lowbias32(base[:, None] + offs[None, :])
+    counter = (t.astype(np.uint64) * np.uint64(n))[:, None] + np.arange(1, n + 1, dtype=np.uint64)
+    state = cast(NDArray[np.uint64], keys[:, None] + counter * _GOLDEN)  # uint64 throughout
+    return mix64(state)
 
 
-def counter_uniform(keys: NDArray[np.uint32], t: NDArray[np.int64], n: int) -> NDArray[np.float64]:
-    """Uniform draws on (0, 1), (B, n)."""
-    return (counter_bits(keys, t, n).astype(np.float64) + 0.5) * _INV_2_32
+def counter_uniform(keys: NDArray[np.uint64], t: NDArray[np.int64], n: int) -> NDArray[np.float64]:
+    """Uniform draws on (0, 1), (B, n), from the top 53 bits of each word."""
+    return ((counter_bits(keys, t, n) >> _S11).astype(np.float64) + 0.5) * _INV_2_53
 
 
 def counter_innovation(
-    keys: NDArray[np.uint32], t: NDArray[np.int64], n: int
+    keys: NDArray[np.uint64], t: NDArray[np.int64], n: int
 ) -> NDArray[np.float64]:
     """Zero-mean, unit-variance draws, (B, n): uniform on (-sqrt(3), sqrt(3)).
 

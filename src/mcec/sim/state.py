@@ -25,7 +25,7 @@ class EnvState:
     seen_energy: NDArray[np.float64]  # (B, M|1, N) last sensed node energy, J
     seen_step: NDArray[np.int64]  # (B, M|1, N) slot of that reading, -T if never
     t: NDArray[np.int64]  # (B,) slots elapsed in the episode
-    key: NDArray[np.uint32]  # (B,) counter-RNG key of the episode (see mcec.sim.rng)
+    key: NDArray[np.uint64]  # (B,) counter-RNG key of the episode (see mcec.sim.rng)
 
     @classmethod
     def zeros(cls, b: int, n: int, m: int, memory_m: int) -> EnvState:
@@ -40,7 +40,7 @@ class EnvState:
             seen_energy=np.zeros((b, memory_m, n)),
             seen_step=np.full((b, memory_m, n), -1, dtype=np.int64),
             t=np.zeros(b, dtype=np.int64),
-            key=np.zeros(b, dtype=np.uint32),
+            key=np.zeros(b, dtype=np.uint64),
         )
 
     def select(self, idx: NDArray[np.int64] | slice) -> EnvState:
