@@ -10,7 +10,7 @@ import sys
 from mcec import __version__
 from mcec.config import ConfigError
 
-COMMANDS = ("demo", "bench")
+COMMANDS = ("demo", "bench", "evaluate", "train")
 
 
 def build_parser() -> argparse.ArgumentParser:

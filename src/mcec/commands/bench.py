@@ -1,4 +1,5 @@
-"""``mcec bench env``: agent-steps per second of the batched core and the PettingZoo adapter."""
+"""``mcec bench env``: agent-steps per second of the batched core and the PettingZoo adapter.
+``mcec bench train``: training updates per second, batched against a per-agent loop, and GFLOP/s."""
 
 from __future__ import annotations
 
@@ -7,12 +8,17 @@ import argparse
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("bench", help="benchmarks (see docs/performance.md)")
-    p.add_argument("target", choices=["env"], help="what to measure")
+    p.add_argument("target", choices=["env", "train"], help="what to measure")
     p.add_argument("--seconds", type=float, default=2.0, help="time per measurement")
+    p.add_argument("--threads", type=int, default=1, help="torch threads (bench train)")
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.target == "train":
+        from mcec.bench.train import main as train_main
+
+        return train_main(seconds=args.seconds, threads=args.threads)
     from mcec.bench.env import main
 
     return main(seconds=args.seconds)

@@ -17,7 +17,8 @@ from mcec.policies import make_policy
 def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("demo", help="run one short episode and draw the final state")
     add_env_args(p)
-    p.add_argument("--controller", default="idle", help="registered controller (default: idle)")
+    p.add_argument("--controller", default="njnp",
+                   help="registered controller (default: njnp, nearest job next)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", type=Path, default=Path("runs/demo"), help="output folder")
     p.set_defaults(func=run)

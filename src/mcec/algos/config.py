@@ -1,0 +1,161 @@
+"""The trainer's configuration: one frozen, validated model per axis (algorithm, networks, noise,
+run), with the paper's Table 1 as defaults where the paper gives a value.
+
+Values the paper leaves open are choices explained in each field's description and in
+``docs/training.md``. Variants are parameters: ``algo="iddpg"`` is the MADDPG trainer with local
+critics, ``algo="matd3"`` adds twin critics, delayed actor updates and target policy smoothing.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+Algo = Literal["maddpg", "iddpg", "matd3"]
+CriticInput = Literal["joint-obs", "state"]
+
+
+class _Frozen(BaseModel):
+    model_config = ConfigDict(
+        frozen=True, extra="forbid", allow_inf_nan=False, validate_default=True
+    )
+
+
+class NetworkConfig(_Frozen):
+    """Actor and critic MLPs (not in the paper; see docs/training.md 'Networks')."""
+
+    actor_hidden: tuple[int, ...] = Field(
+        (64, 64), description="Hidden widths of each actor mu_j. Two layers of 64 as in the "
+        "original MADDPG (Lowe et al. 2017): on 2 CPU cores a 64-wide update is ~3x cheaper than "
+        "a 256-wide one, which buys 3x more updates in the same wall time."
+    )
+    critic_hidden: tuple[int, ...] = Field(
+        (64, 64), description="Hidden widths of each critic Q_j (same reasoning)."
+    )
+    activation: Literal["relu", "tanh", "elu", "leaky_relu"] = Field(
+        "relu", description="Hidden activation; the actor's output is tanh (eq. 12's [-1, 1])."
+    )
+    share_parameters: bool = Field(
+        False, description="One actor and one critic for all UAVs, with a one-hot agent id "
+        "appended to their inputs (the paper has one network per UAV: False)."
+    )
+    final_layer_init: float = Field(
+        3e-3, gt=0, description="Output layers start uniform in +-this (DDPG, Lillicrap et al.)."
+    )
+
+    @model_validator(mode="after")
+    def _widths(self) -> NetworkConfig:
+        for name in ("actor_hidden", "critic_hidden"):
+            if any(w <= 0 for w in getattr(self, name)):
+                raise ValueError(f"{name}: every width must be positive")
+        return self
+
+
+class NoiseConfig(_Frozen):
+    """Exploration noise xi of eq. (16), annealed linearly over env steps."""
+
+    kind: Literal["gaussian", "ou"] = Field(
+        "gaussian", description="Gaussian (TD3's choice) or Ornstein-Uhlenbeck (DDPG's)."
+    )
+    sigma_start: float = Field(0.3, ge=0, description="Noise scale at the first step.")
+    sigma_end: float = Field(0.05, ge=0, description="Noise scale after the annealing.")
+    anneal_fraction: float = Field(
+        0.5, gt=0, le=1, description="Fraction of the training budget over which sigma anneals."
+    )
+    ou_theta: float = Field(0.15, ge=0, description="OU mean reversion per step.")
+
+
+class TrainConfig(_Frozen):
+    """Everything the trainer needs besides the environment.
+
+    Defaults are Table 1 (learning rates, gamma, tau, buffer, batch, K episodes); the number of
+    steps per episode is the environment's ``scenario.episode_steps`` (T = 500).
+    """
+
+    algo: Algo = Field("maddpg", description="maddpg (eqs. 20-24), iddpg (local critics "
+                       "Q_j(o_j, a_j)), or matd3 (twin critics, delayed actor, smoothing).")
+    seed: int = Field(
+        0, ge=0, lt=2**31, description="Seeds networks, sampling, noise and training envs."
+    )
+    critic_input: CriticInput = Field(
+        "joint-obs", description="Centralized critics read the joint observation O (eq. 20) or "
+        "the global state (eqs. 8-10). Ignored by iddpg."
+    )
+    actor_lr: float = Field(1e-4, gt=0, description="alpha (Table 1).")
+    critic_lr: float = Field(1e-3, gt=0, description="beta (Table 1).")
+    gamma: float = Field(0.95, ge=0, lt=1, description="Discount factor (Table 1).")
+    tau: float = Field(0.01, gt=0, le=1, description="Soft-update coefficient, eq. (15) (Table 1).")
+    buffer_size: int = Field(
+        100_000, gt=0, description="Replay capacity D in transitions (Table 1)."
+    )
+    batch_size: int = Field(256, gt=0, description="Mini-batch W (Table 1).")
+    episodes: int = Field(5000, gt=0, description="Training episodes K (Table 1), counted over "
+                          "all parallel environments.")
+    num_envs: int = Field(8, gt=0, le=4096, description="Parallel environments stepped as a batch.")
+    warmup_steps: int = Field(
+        5000, ge=0, description="Env steps with uniform random actions before learning starts."
+    )
+    utd_ratio: float = Field(
+        0.125, gt=0, le=64, description="Gradient updates per env transition (Algorithm 1 has 1 "
+        "with one env; 1/8 with 8 envs is one update per batched step, which fits a CPU budget)."
+    )
+    grad_clip_norm: float | None = Field(
+        0.5, gt=0, description="Per-agent gradient-norm clip (0.5 as in the original MADDPG "
+        "code); null disables it."
+    )
+    action_reg: float = Field(
+        1e-3, ge=0, description="Penalty on the actor's squared pre-tanh output, keeps tanh out "
+        "of saturation (the original MADDPG code uses 1e-3)."
+    )
+    reward_scale: float = Field(1.0, gt=0, description="Rewards are multiplied by this in eq. 22.")
+    policy_delay: int = Field(2, ge=1, description="matd3: critic updates per actor update.")
+    target_noise: float = Field(0.2, ge=0, description="matd3: std of target smoothing noise.")
+    target_noise_clip: float = Field(0.5, ge=0, description="matd3: clip of that noise.")
+    network: NetworkConfig = NetworkConfig()
+    noise: NoiseConfig = NoiseConfig()
+    eval_interval: int = Field(
+        200, ge=0, description="Episodes between deterministic evaluations (0: only at the end)."
+    )
+    eval_episodes: int = Field(
+        16, gt=0, description="Held-out episodes per evaluation: the first evaluation seeds of "
+        "mcec.evaluation (1_000_000, 1_000_001, ...), the ones `mcec evaluate --seeds N` uses; "
+        "training seeds stay below them."
+    )
+    checkpoint_interval: int = Field(
+        100, ge=0, description="Episodes between checkpoints (0: only at the end)."
+    )
+    keep_checkpoints: int = Field(2, ge=1, description="How many recent checkpoints to keep.")
+    save_buffer: bool = Field(
+        True, description="Store the replay buffer in checkpoints (needed for an exact resume)."
+    )
+    tensorboard: bool = Field(True, description="Write TensorBoard event files.")
+    device: str = Field("cpu", description="torch device: cpu, cuda, cuda:1, ...")
+    torch_threads: int = Field(1, ge=1, le=256, description="torch.set_num_threads for the run.")
+    env_overrides: dict[str, Any] = Field(
+        default_factory=dict, description="Dotted env overrides the run applies on top of the "
+        "preset (e.g. observation.see_teammates); stored in the resolved config."
+    )
+
+    @property
+    def critic_scope(self) -> Literal["joint", "local"]:
+        """IDDPG's critics see only their own agent: Q_j(o_j, a_j); the others are centralized."""
+        return "local" if self.algo == "iddpg" else "joint"
+
+    @property
+    def twin_critics(self) -> bool:
+        return self.algo == "matd3"
+
+    @property
+    def actor_delay(self) -> int:
+        """Critic updates per actor (and target) update."""
+        return self.policy_delay if self.algo == "matd3" else 1
+
+    @property
+    def smoothing(self) -> bool:
+        return self.algo == "matd3" and self.target_noise > 0
+
+    @property
+    def learning_starts(self) -> int:
+        """Learning starts once the buffer holds this many transitions."""
+        return max(self.batch_size, self.warmup_steps)

@@ -1,0 +1,204 @@
+"""The MADDPG / IDDPG / MATD3 update (section 4.2, Algorithm 1 lines 16-28) for all agents at once.
+
+One implementation; the variants are parameters of :class:`~mcec.algos.config.TrainConfig`:
+
+- ``maddpg``: centralized critics Q_j(O, A) (eqs. 20-22) or Q_j(s, A), decentralized actors
+  (eq. 24).
+- ``iddpg``: the same update with local critics Q_j(o_j, a_j) (eqs. 17-19 per UAV).
+- ``matd3``: twin critics (the target takes their minimum), target policy smoothing clipped to
+  the action bounds, and actor and target updates every ``policy_delay`` critic updates.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import torch
+from numpy.typing import NDArray
+from torch import Tensor, nn
+
+from mcec.algos.buffer import Batch
+from mcec.algos.config import TrainConfig
+from mcec.algos.networks import Actor, Critic
+from mcec.algos.spec import AgentSpec
+
+
+def clip_grad_per_network(params: list[nn.Parameter], max_norm: float) -> Tensor:
+    """Clip the gradient norm of each stacked network (dim 0 of every parameter) separately,
+    as ``clip_grad_norm_`` would on M separate modules; returns the (G,) pre-clip norms."""
+    grads = [p.grad for p in params if p.grad is not None]
+    sq = torch.stack([g.pow(2).flatten(1).sum(1) for g in grads]).sum(0)
+    norm = sq.sqrt()
+    scale = (max_norm / (norm + 1e-6)).clamp(max=1.0)
+    for g in grads:
+        g.mul_(scale.view(-1, *([1] * (g.dim() - 1))))
+    return norm
+
+
+class Learner:
+    """Actors, critics, their targets and optimizers for M agents, updated as one batch.
+
+    Args:
+        cfg: the training configuration.
+        spec: agent count and dimensions.
+        generator: CPU ``torch.Generator`` for initialisation, minibatch sampling and target
+            smoothing; the learner owns it from then on.
+    """
+
+    def __init__(self, cfg: TrainConfig, spec: AgentSpec, generator: torch.Generator,
+                 device: torch.device | str = "cpu") -> None:
+        self.cfg, self.spec, self.gen = cfg, spec, generator
+        self.device = torch.device(device)
+        net, m, a = cfg.network, spec.num_agents, spec.act_dim
+        self.scope = cfg.critic_scope
+        if self.scope == "local":
+            x_dim, a_dim = spec.obs_dim, a
+        elif cfg.critic_input == "state":
+            x_dim, a_dim = spec.state_dim, m * a
+        else:
+            x_dim, a_dim = m * spec.obs_dim, m * a
+        heads = 2 if cfg.twin_critics else 1
+
+        def actor() -> Actor:
+            return Actor(m, spec.obs_dim, a, net.actor_hidden, shared=net.share_parameters,
+                         activation=net.activation, final_init=net.final_layer_init,
+                         generator=generator)
+
+        def critic() -> Critic:
+            return Critic(m, x_dim, a_dim, net.critic_hidden, heads=heads,
+                          shared=net.share_parameters, activation=net.activation,
+                          final_init=net.final_layer_init, generator=generator)
+
+        self.actor, self.critic = actor().to(self.device), critic().to(self.device)
+        self.actor_target, self.critic_target = actor().to(self.device), critic().to(self.device)
+        # Algorithm 1 line 5: targets start as copies.
+        self.actor_target.load_state_dict(self.actor.state_dict())
+        self.critic_target.load_state_dict(self.critic.state_dict())
+        for p in (*self.actor_target.parameters(), *self.critic_target.parameters()):
+            p.requires_grad_(False)
+        # Adam is elementwise, so one optimizer over stacked weights equals M separate ones.
+        # The fused kernel is 3-4x faster than foreach for these small tensors on CPU.
+        self.actor_opt = torch.optim.Adam(self.actor.parameters(), lr=cfg.actor_lr, fused=True)
+        self.critic_opt = torch.optim.Adam(self.critic.parameters(), lr=cfg.critic_lr, fused=True)
+        self.num_updates = 0
+        self._eye = torch.eye(m, dtype=torch.bool, device=self.device)
+
+    # ------------------------------------------------------------------ critic inputs
+    def _joint(self, x: Tensor) -> Tensor:
+        """(M, W, D) -> (W, M*D): agent j's block at j*D."""
+        return x.transpose(0, 1).reshape(x.shape[1], -1)
+
+    def critic_input(self, obs: Tensor, actions: Tensor,
+                     state: Tensor | None) -> tuple[Tensor, Tensor]:
+        """Critic inputs (X, A) for the executed (or target) joint action: (W, x_dim) and
+        (W, M*A), or for local critics (M, W, obs_dim) and (M, W, A)."""
+        if self.scope == "local":
+            return obs, actions
+        x = state if self.cfg.critic_input == "state" else self._joint(obs)
+        assert x is not None, "critic_input='state' needs states in the batch"
+        return x, self._joint(actions)
+
+    def actor_critic_input(self, obs: Tensor, actions: Tensor, mu: Tensor,
+                           state: Tensor | None) -> tuple[Tensor, Tensor]:
+        """Eq. (24)'s critic input: for agent j, the buffer's joint action A^n with a_{u_j}
+        replaced by mu_j(o_j): X as in :meth:`critic_input`, A as (M, W, M*A)."""
+        if self.scope == "local":
+            return obs, mu
+        m, w = obs.shape[0], obs.shape[1]
+        # mixed[j, n, k] = mu[k, n] if k == j else actions[k, n]
+        mixed = torch.where(self._eye[:, None, :, None], mu.transpose(0, 1)[None],
+                            actions.transpose(0, 1)[None]).reshape(m, w, -1)
+        x = state if self.cfg.critic_input == "state" else self._joint(obs)
+        assert x is not None, "critic_input='state' needs states in the batch"
+        return x, mixed
+
+    # ------------------------------------------------------------------ acting
+    @torch.no_grad()
+    def act(self, obs: NDArray[np.float32]) -> NDArray[np.float64]:
+        """Deterministic actions mu_j(o_j): (B, M, obs_dim) -> (B, M, act_dim) in [-1, 1]."""
+        x = torch.as_tensor(obs, dtype=torch.float32, device=self.device).transpose(0, 1)
+        return self.actor(x).transpose(0, 1).cpu().numpy().astype(np.float64)
+
+    # ------------------------------------------------------------------ update
+    def update(self, batch: Batch) -> dict[str, Tensor]:
+        """One gradient step of every critic (eqs. 21-22) and, every ``actor_delay`` steps, of
+        every actor (eq. 24) followed by the soft target update (eq. 15).
+
+        Returns detached scalar tensors (no host sync): losses, mean Q and target.
+        """
+        cfg = self.cfg
+        z = self.td_target(batch)
+        q = self.critic(*self.critic_input(batch.obs, batch.actions, batch.state))  # (K, M, W)
+        # Eq. 21 per agent and head; summed so each network's gradient is its own loss's.
+        critic_loss = (q - z).pow(2).mean(dim=-1).sum()
+        self.critic_opt.zero_grad(set_to_none=True)
+        critic_loss.backward()
+        if cfg.grad_clip_norm is not None:
+            clip_grad_per_network(list(self.critic.parameters()), cfg.grad_clip_norm)
+        self.critic_opt.step()
+        out = {"critic_loss": critic_loss.detach() / q.shape[1], "q": q[0].detach().mean(),
+               "q_target": z.mean()}
+        self.num_updates += 1
+        if self.num_updates % cfg.actor_delay == 0:
+            out["actor_loss"] = self._actor_step(batch)
+            self.soft_update()
+        return out
+
+    @torch.no_grad()
+    def td_target(self, batch: Batch) -> Tensor:
+        """Eq. (22): z_j = s r_j + gamma (1 - terminated) Q'_j(O', mu'_1(o'_1), ..., mu'_M(o'_M)),
+        (M, W); with twin critics the minimum of the two target heads."""
+        cfg = self.cfg
+        next_a = self.actor_target(batch.next_obs)  # eq. 23, (M, W, A)
+        if cfg.smoothing:  # target policy smoothing, clipped to the action bounds
+            eps = torch.randn(next_a.shape, generator=self.gen).to(self.device)
+            eps = (eps * cfg.target_noise).clamp(-cfg.target_noise_clip, cfg.target_noise_clip)
+            next_a = (next_a + eps).clamp(-1.0, 1.0)
+        q_next = self.critic_target(*self.critic_input(batch.next_obs, next_a, batch.next_state))
+        q_next = q_next.min(dim=0).values if cfg.twin_critics else q_next[0]
+        # Bootstrap unless the episode *terminated*: a truncation at the step limit is not a
+        # terminal state of the MDP, so its next value counts.
+        return cfg.reward_scale * batch.rewards + cfg.gamma * (1.0 - batch.terminated) * q_next
+
+    def _actor_step(self, batch: Batch) -> Tensor:
+        cfg = self.cfg
+        for p in self.critic.parameters():  # the actor loss must not build critic weight grads
+            p.requires_grad_(False)
+        pre = self.actor.pre_tanh(batch.obs)
+        mu = torch.tanh(pre)
+        q_pi = self.critic(*self.actor_critic_input(batch.obs, batch.actions, mu, batch.state))[0]
+        # Eq. 24: ascend Q_j along a_{u_j} = mu_j(o_j); the regularizer keeps tanh unsaturated.
+        loss = -q_pi.mean(dim=-1).sum() + cfg.action_reg * pre.pow(2).mean(dim=(1, 2)).sum()
+        self.actor_opt.zero_grad(set_to_none=True)
+        loss.backward()
+        if cfg.grad_clip_norm is not None:
+            clip_grad_per_network(list(self.actor.parameters()), cfg.grad_clip_norm)
+        self.actor_opt.step()
+        for p in self.critic.parameters():
+            p.requires_grad_(True)
+        return loss.detach() / q_pi.shape[0]
+
+    @torch.no_grad()
+    def soft_update(self) -> None:
+        """Eq. (15): theta' <- tau theta + (1 - tau) theta' for every actor and critic."""
+        for net, tgt in ((self.actor, self.actor_target), (self.critic, self.critic_target)):
+            torch._foreach_lerp_(list(tgt.parameters()), list(net.parameters()), self.cfg.tau)
+
+    # ------------------------------------------------------------------ state
+    def state_dict(self) -> dict[str, Any]:
+        return {
+            "actor": self.actor.state_dict(), "critic": self.critic.state_dict(),
+            "actor_target": self.actor_target.state_dict(),
+            "critic_target": self.critic_target.state_dict(),
+            "actor_opt": self.actor_opt.state_dict(), "critic_opt": self.critic_opt.state_dict(),
+            "num_updates": self.num_updates, "generator": self.gen.get_state(),
+        }
+
+    def load_state_dict(self, d: dict[str, Any]) -> None:
+        for name in ("actor", "critic", "actor_target", "critic_target"):
+            getattr(self, name).load_state_dict(d[name])
+        self.actor_opt.load_state_dict(d["actor_opt"])
+        self.critic_opt.load_state_dict(d["critic_opt"])
+        self.num_updates = int(d["num_updates"])
+        self.gen.set_state(d["generator"])

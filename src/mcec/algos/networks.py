@@ -1,0 +1,166 @@
+"""All M agents' actors and critics as one batched computation.
+
+Each layer holds stacked weights of shape (G, in, out), one slice per network, and computes
+``x @ W + b`` for all G networks with one ``torch.baddbmm``: there is no Python loop over agents.
+With ``share_parameters`` there is one network (G = 1) and a one-hot agent id is appended to its
+input, so it can still act differently per UAV.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from collections.abc import Sequence
+
+import torch
+from torch import Tensor, nn
+
+_ACTIVATIONS = {
+    "relu": torch.relu,
+    "tanh": torch.tanh,
+    "elu": nn.functional.elu,
+    "leaky_relu": nn.functional.leaky_relu,
+}
+
+
+class StackedLinear(nn.Module):
+    """G independent affine maps. ``weight``: (G, in, out), ``bias``: (G, 1, out) or none.
+
+    Initialised as ``torch.nn.Linear`` is (uniform in +-1/sqrt(fan_in)), or uniform in
+    +-``init_scale`` when given, from the caller's generator.
+    """
+
+    def __init__(self, groups: int, in_dim: int, out_dim: int, generator: torch.Generator,
+                 init_scale: float | None = None, bias: bool = True,
+                 fan_in: int | None = None) -> None:
+        super().__init__()
+        bound = init_scale if init_scale is not None else 1.0 / math.sqrt(fan_in or in_dim)
+        w = (torch.rand(groups, in_dim, out_dim, generator=generator) * 2 - 1) * bound
+        self.weight = nn.Parameter(w)
+        self.bias: nn.Parameter | None = None
+        if bias:
+            b = (torch.rand(groups, 1, out_dim, generator=generator) * 2 - 1) * bound
+            self.bias = nn.Parameter(b)
+
+    def forward(self, x: Tensor) -> Tensor:
+        """(G, B, in) -> (G, B, out)."""
+        if self.bias is None:
+            return torch.bmm(x, self.weight)
+        return torch.baddbmm(self.bias, x, self.weight)
+
+
+class StackedMLP(nn.Module):
+    """G MLPs of identical shape evaluated together: (G, B, in) -> (G, B, out).
+
+    With ``extra_dim`` > 0 the first layer has a second input, ``h1 = x W + e W_e + b``: the same
+    as one layer on ``cat([x, e])``, but autograd computes no gradient for ``x`` when only ``e``
+    needs one (the actor update differentiates a critic w.r.t. the actions only).
+    """
+
+    def __init__(self, groups: int, in_dim: int, hidden: Sequence[int], out_dim: int,
+                 activation: str, final_init: float, generator: torch.Generator,
+                 extra_dim: int = 0) -> None:
+        super().__init__()
+        dims = [in_dim, *hidden]
+        fan0 = in_dim + extra_dim
+        self.layers = nn.ModuleList(
+            StackedLinear(groups, a, b, generator, fan_in=fan0 if i == 0 else None)
+            for i, (a, b) in enumerate(itertools.pairwise(dims))
+        )
+        self.extra = (StackedLinear(groups, extra_dim, dims[1], generator, bias=False,
+                                    fan_in=fan0) if extra_dim and hidden else None)
+        self.out = StackedLinear(groups, dims[-1], out_dim, generator, init_scale=final_init)
+        self.act = _ACTIVATIONS[activation]
+        self.groups = groups
+
+    def forward(self, x: Tensor, extra: Tensor | None = None) -> Tensor:
+        for i, layer in enumerate(self.layers):
+            h = layer(x)
+            if i == 0 and self.extra is not None:
+                assert extra is not None, "this network's first layer takes a second input"
+                h = torch.baddbmm(h, extra, self.extra.weight)
+            x = self.act(h)
+        return self.out(x)
+
+
+class AgentMLP(nn.Module):
+    """K x M networks (K heads per agent, e.g. twin critics) over agent-major inputs.
+
+    ``forward(x, extra)`` takes (M, B, in), or (B, in) for an input all agents share (a
+    centralized critic's joint input), likewise ``extra`` (a critic's actions), and returns
+    (K, M, B, out). Unshared: K*M stacked networks. Shared: K networks applied to all agents' rows
+    at once, with the agent's one-hot id appended to ``x``.
+    """
+
+    agent_id: Tensor  # (M, M) one-hot ids
+
+    def __init__(self, num_agents: int, in_dim: int, hidden: Sequence[int], out_dim: int, *,
+                 heads: int = 1, shared: bool = False, activation: str = "relu",
+                 final_init: float = 3e-3, generator: torch.Generator,
+                 extra_dim: int = 0) -> None:
+        super().__init__()
+        self.m, self.k, self.shared = num_agents, heads, shared
+        groups = heads if shared else heads * num_agents
+        net_in = in_dim + (num_agents if shared else 0)
+        self.net = StackedMLP(groups, net_in, hidden, out_dim, activation, final_init, generator,
+                              extra_dim=extra_dim)
+        self.register_buffer("agent_id", torch.eye(num_agents), persistent=False)
+
+    def _rows(self, x: Tensor, with_id: bool) -> Tensor:
+        """(M, B, d) or (B, d) -> (G, B', d') rows for the stacked networks."""
+        m, k = self.m, self.k
+        if x.dim() == 2:
+            x = x.unsqueeze(0).expand(m, -1, -1)
+        b = x.shape[1]
+        if self.shared:
+            if with_id:
+                x = torch.cat([x, self.agent_id.unsqueeze(1).expand(m, b, m)], dim=2)
+            return x.reshape(1, m * b, -1).expand(k, -1, -1)
+        return x.unsqueeze(0).expand(k, -1, -1, -1).reshape(k * m, b, -1)
+
+    def forward(self, x: Tensor, extra: Tensor | None = None) -> Tensor:
+        b = x.shape[-2]
+        e = self._rows(extra, with_id=False) if extra is not None else None
+        return self.net(self._rows(x, with_id=True), e).reshape(self.k, self.m, b, -1)
+
+
+class Actor(nn.Module):
+    """mu_j(o_j) for every UAV j: (M, B, obs_dim) -> (M, B, act_dim) in [-1, 1] (eq. 12).
+
+    ``pre_tanh`` returns the raw outputs, which the action regularizer penalises.
+    """
+
+    def __init__(self, num_agents: int, obs_dim: int, act_dim: int, hidden: Sequence[int], *,
+                 shared: bool, activation: str, final_init: float,
+                 generator: torch.Generator) -> None:
+        super().__init__()
+        self.mlp = AgentMLP(num_agents, obs_dim, hidden, act_dim, shared=shared,
+                            activation=activation, final_init=final_init, generator=generator)
+
+    def pre_tanh(self, obs: Tensor) -> Tensor:
+        return self.mlp(obs)[0]
+
+    def forward(self, obs: Tensor) -> Tensor:
+        return torch.tanh(self.pre_tanh(obs))
+
+
+class Critic(nn.Module):
+    """Q_j for every UAV j, with K heads (K = 2 for twin critics): ``forward(x, a)`` -> (K, M, B).
+
+    Centralized (eqs. 20-22): Q_j(X, A) with X the joint observation O, flattened (or the global
+    state) and A the joint action, (B, x_dim) and (B, M*act_dim), or (M, B, M*act_dim) when each
+    agent's copy of A differs (the actor update, eq. 24). Local (IDDPG): Q_j(o_j, a_j) on
+    (M, B, obs_dim) and (M, B, act_dim). The first layer is ``x W_x + a W_a + b``, i.e. one
+    layer on the concatenation.
+    """
+
+    def __init__(self, num_agents: int, x_dim: int, a_dim: int, hidden: Sequence[int], *,
+                 heads: int, shared: bool, activation: str, generator: torch.Generator,
+                 final_init: float) -> None:
+        super().__init__()
+        self.mlp = AgentMLP(num_agents, x_dim, hidden, 1, heads=heads, shared=shared,
+                            activation=activation, final_init=final_init, generator=generator,
+                            extra_dim=a_dim)
+
+    def forward(self, x: Tensor, a: Tensor) -> Tensor:
+        return self.mlp(x, a).squeeze(-1)

@@ -1,0 +1,99 @@
+"""Trained actors behind mcec's :class:`~mcec.policies.base.Policy` protocol, so that learned
+policies and heuristics run through one evaluator on identical seeds."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+import torch
+from numpy.typing import NDArray
+
+from mcec.algos.checkpoint import CheckpointError, load_checkpoint, resolve_checkpoint
+from mcec.algos.config import TrainConfig
+from mcec.algos.networks import Actor
+from mcec.config import EnvConfig
+from mcec.policies.base import Information
+
+if TYPE_CHECKING:
+    from mcec.envs.vector import BSSNVecEnv
+
+
+class LearnedPolicy:
+    """Deterministic decentralized execution: a_{u_j} = mu_j(o_j) (eq. 24's actors, no noise).
+
+    ``information`` is ``"local"``: the actors read only each UAV's observation (eq. 11).
+    ``env_config`` is the environment the policy was trained on (its observation options fix the
+    input size); evaluate on that config, or on one with the same spaces.
+    """
+
+    information: Information = "local"
+
+    def __init__(self, actor: Actor, name: str, obs_dim: int, num_agents: int,
+                 env_config: EnvConfig | None = None, device: str | torch.device = "cpu") -> None:
+        self.actor, self.name = actor, name
+        self.obs_dim, self.num_agents = obs_dim, num_agents
+        self.env_config = env_config
+        self.device = torch.device(device)
+
+    def reset(self, env: BSSNVecEnv | Any, mask: NDArray[np.bool_]) -> None:
+        """Stateless: feed-forward actors keep no per-episode memory."""
+
+    @torch.no_grad()
+    def act(self, obs: NDArray[np.float32], env: BSSNVecEnv | Any = None) -> NDArray[np.float64]:
+        """(B, M, obs_dim) -> (B, M, act_dim) in [-1, 1]."""
+        if obs.ndim != 3 or obs.shape[1:] != (self.num_agents, self.obs_dim):
+            raise ValueError(f"policy {self.name!r} expects observations (B, {self.num_agents}, "
+                             f"{self.obs_dim}), got {tuple(obs.shape)}: evaluate it on the env "
+                             f"config it was trained on (policy.env_config)")
+        x = torch.as_tensor(obs, dtype=torch.float32, device=self.device).transpose(0, 1)
+        return self.actor(x).transpose(0, 1).cpu().numpy().astype(np.float64)
+
+
+def actor_from_payload(payload: dict[str, Any]) -> tuple[Actor, TrainConfig, dict[str, Any]]:
+    """Rebuild the actor of a checkpoint payload (weights loaded)."""
+    cfg = TrainConfig.model_validate(payload["config"]["train"])
+    sp = payload["spaces"]
+    net = cfg.network
+    actor = Actor(sp["num_agents"], sp["obs_shape"][0], sp["action_shape"][0], net.actor_hidden,
+                  shared=net.share_parameters, activation=net.activation,
+                  final_init=net.final_layer_init, generator=torch.Generator())
+    actor.load_state_dict(payload["learner"]["actor"])
+    actor.eval()
+    return actor, cfg, sp
+
+
+def load_policy(path: str | Path, env_cfg: EnvConfig | None = None) -> LearnedPolicy:
+    """A run folder (its newest checkpoint) or a checkpoint file -> a :class:`LearnedPolicy`.
+
+    With ``env_cfg``, the checkpoint's spaces are checked against that environment and a mismatch
+    raises :class:`~mcec.algos.checkpoint.CheckpointError`; without it the policy carries the
+    training env config in ``policy.env_config`` (None for a non-BSSN env).
+    """
+    ckpt = resolve_checkpoint(Path(path))
+    payload = load_checkpoint(ckpt)
+    stored_env = payload["config"].get("env")
+    trained_on = EnvConfig.model_validate(stored_env) if stored_env is not None else None
+    if env_cfg is not None:
+        from mcec.algos.spec import fingerprint_mismatch, space_fingerprint
+        from mcec.envs.vector import BSSNVecEnv
+
+        diff = fingerprint_mismatch(payload["spaces"], space_fingerprint(BSSNVecEnv(env_cfg, 1)))
+        if diff:
+            hint = ""
+            if trained_on is not None:
+                flags = [f"--set {k}={v}" for k, v in env_differences(trained_on, env_cfg)]
+                hint = f". It was trained with: {' '.join(flags)}" if flags else ""
+            raise CheckpointError(f"{ckpt}: the checkpoint's spaces do not match the "
+                                  f"environment: {'; '.join(diff)}{hint}")
+    actor, cfg, sp = actor_from_payload(payload)
+    return LearnedPolicy(actor, f"{cfg.algo}:{ckpt.parent.parent.name or ckpt.name}",
+                         sp["obs_shape"][0], sp["num_agents"], env_cfg or trained_on)
+
+
+def env_differences(a: EnvConfig, b: EnvConfig) -> list[tuple[str, Any]]:
+    """Dotted keys whose values differ between two env configs, with ``a``'s value."""
+    da, db = a.model_dump(mode="json"), b.model_dump(mode="json")
+    return [(f"{sec}.{k}", v) for sec, fields in da.items() for k, v in fields.items()
+            if db.get(sec, {}).get(k) != v]

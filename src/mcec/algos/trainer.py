@@ -1,0 +1,304 @@
+"""The training loop of Algorithm 1 over B parallel environments, with evaluation, logging,
+checkpoints and exact resume.
+
+Rounds: training proceeds in rounds of T = ``episode_steps`` batched steps. Each round starts with
+``env.reset(seed=...)`` from a seed that depends only on (``cfg.seed``, round index), so a round is
+a pure function of the trainer state at its start, and checkpoints are taken between rounds: a run
+resumed from a checkpoint replays exactly what the uninterrupted run did. An env that terminates
+inside a round autoresets and plays on; the round's end cuts that episode, which is stored as a
+bootstrapped (non-terminal) transition and not logged as an episode.
+
+Counters are in env steps summed over the parallel environments (transitions): warm-up, noise
+annealing and the update-to-data ratio all use them.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+import yaml
+
+from mcec.algos.buffer import ReplayBuffer
+from mcec.algos.checkpoint import (
+    CheckpointError,
+    checkpoint_name,
+    load_checkpoint,
+    resolve_checkpoint,
+    save_checkpoint,
+)
+from mcec.algos.config import TrainConfig
+from mcec.algos.evaluate import evaluate_bssn, held_out_seeds, run_episodes, summarize
+from mcec.algos.learner import Learner
+from mcec.algos.logger import RunLogger
+from mcec.algos.noise import ExplorationNoise
+from mcec.algos.policy import LearnedPolicy
+from mcec.algos.spec import AgentSpec, VecEnv, fingerprint_mismatch, space_fingerprint
+from mcec.algos.threads import configure_threads
+from mcec.config import EnvConfig
+
+EnvFactory = Callable[[int], VecEnv]
+STAT_KEYS = ("critic_loss", "actor_loss", "q", "q_target")
+"""Learner statistics logged per round (means over the round's updates)."""
+
+
+def bssn_factory(env_cfg: EnvConfig) -> EnvFactory:
+    from mcec.envs.vector import BSSNVecEnv
+
+    return lambda n: BSSNVecEnv(env_cfg, n)
+
+
+def round_seed(seed: int, round_index: int, num_envs: int) -> int:
+    """Env seed of a training round: env b gets this + b, and all of them stay below
+    :data:`mcec.evaluation.TRAIN_SEED_LIMIT`, so evaluation seeds are never trained on."""
+    from mcec.evaluation import TRAIN_SEED_LIMIT, check_train_seeds
+
+    span = TRAIN_SEED_LIMIT - num_envs + 1
+    if span < 1:
+        raise ValueError(f"num_envs {num_envs} exceeds the training seed range")
+    # Consecutive rounds use consecutive, disjoint seed blocks; training seeds start far apart.
+    base = (seed * 104_729 + round_index * num_envs) % span
+    check_train_seeds(base, num_envs)
+    return base
+
+
+class Trainer:
+    """MADDPG / IDDPG / MATD3 on a batched multi-agent env; writes a run folder.
+
+    Args:
+        cfg: training configuration.
+        make_env: ``n -> VecEnv`` with n environments (training and, without ``env_cfg``,
+            evaluation).
+        run_dir: the run folder (created).
+        env_cfg: the BSSN config, when training on BSSN: stored in the run's config and used to
+            evaluate through :func:`mcec.algos.evaluate.evaluate_bssn`.
+        progress: show a progress bar.
+    """
+
+    def __init__(self, cfg: TrainConfig, make_env: EnvFactory, run_dir: Path,
+                 env_cfg: EnvConfig | None = None, progress: bool = False,
+                 _resume_episode: int | None = None) -> None:
+        self.cfg, self.make_env, self.run_dir = cfg, make_env, Path(run_dir)
+        self.env_cfg, self.progress = env_cfg, progress
+        configure_threads(cfg.torch_threads)
+        self.env = make_env(cfg.num_envs)
+        self.spec = AgentSpec.of(self.env)
+        self.spaces = space_fingerprint(self.env)
+        steps = getattr(self.env, "episode_steps", None)
+        if steps is None and env_cfg is not None:
+            steps = env_cfg.scenario.episode_steps
+        if steps is None:
+            raise ValueError("the env must say its episode length (attribute episode_steps)")
+        self.episode_steps = int(steps)
+        s_torch, s_explore, s_noise = np.random.SeedSequence(cfg.seed).spawn(3)
+        gen = torch.Generator().manual_seed(int(s_torch.generate_state(1, np.uint32)[0]))
+        self.learner = Learner(cfg, self.spec, gen, cfg.device)
+        uses_state = cfg.critic_scope == "joint" and cfg.critic_input == "state"
+        self.buffer = ReplayBuffer(cfg.buffer_size, self.spec.num_agents, self.spec.obs_dim,
+                                   self.spec.act_dim, self.spec.state_dim if uses_state else None,
+                                   cfg.device)
+        self.rng = np.random.default_rng(s_explore)
+        shape = (cfg.num_envs, self.spec.num_agents, self.spec.act_dim)
+        total = cfg.episodes * self.episode_steps
+        self.noise = ExplorationNoise(cfg.noise, shape, total, np.random.default_rng(s_noise))
+        self.episodes = self.env_steps = self.rounds = self.learn_steps = self.updates = 0
+        self.wall_s = 0.0
+        self.last_eval: dict[str, float] = {}
+        if _resume_episode is None:
+            self._write_config()
+        self.logger = RunLogger(self.run_dir, cfg.tensorboard, _resume_episode)
+
+    # ------------------------------------------------------------------ setup
+    def _write_config(self) -> None:
+        self.run_dir.mkdir(parents=True, exist_ok=True)
+        resolved = {"train": self.cfg.model_dump(mode="json"),
+                    "env": self.env_cfg.model_dump(mode="json") if self.env_cfg else None}
+        (self.run_dir / "config.yaml").write_text(yaml.safe_dump(resolved, sort_keys=False))
+
+    @classmethod
+    def resume(cls, path: Path, make_env: EnvFactory | None = None,
+               progress: bool = False) -> Trainer:
+        """Continue a run from its newest checkpoint (``path`` a run folder) or from a given
+        checkpoint file inside ``RUN/checkpoints``."""
+        ckpt = resolve_checkpoint(Path(path))
+        run_dir = Path(path) if Path(path).is_dir() else ckpt.parent.parent
+        payload = load_checkpoint(ckpt)
+        cfg = TrainConfig.model_validate(payload["config"]["train"])
+        env_data = payload["config"].get("env")
+        env_cfg = EnvConfig.model_validate(env_data) if env_data is not None else None
+        if make_env is None:
+            if env_cfg is None:
+                raise CheckpointError(f"{ckpt}: trained on a non-BSSN env; pass make_env")
+            make_env = bssn_factory(env_cfg)
+        episodes = int(payload["counters"]["episodes"])
+        trainer = cls(cfg, make_env, run_dir, env_cfg, progress, _resume_episode=episodes)
+        diff = fingerprint_mismatch(payload["spaces"], trainer.spaces)
+        if diff:
+            raise CheckpointError(f"{ckpt}: the checkpoint's spaces do not match the "
+                                  "environment: " + "; ".join(diff))
+        trainer.load_state_dict(payload)
+        return trainer
+
+    # ------------------------------------------------------------------ loop
+    def train(self) -> dict[str, float]:
+        """Run until ``cfg.episodes`` episodes; returns the final evaluation."""
+        from tqdm import tqdm
+
+        cfg = self.cfg
+        t0, wall0 = time.perf_counter(), self.wall_s
+        bar = tqdm(total=cfg.episodes, initial=self.episodes, disable=not self.progress,
+                   unit="ep", dynamic_ncols=True)
+        try:
+            while self.episodes < cfg.episodes:
+                before = self.episodes
+                rows, stats = self._round()
+                self.wall_s = wall0 + time.perf_counter() - t0
+                for row in rows:
+                    row.update(stats, wall_s=round(self.wall_s, 3))
+                self.logger.episodes(rows, stats)
+                bar.update(len(rows))
+                if rows:
+                    reward = np.mean([r["episode_reward"] for r in rows])
+                    survival = np.mean([r.get("survival_rate", np.nan) for r in rows])
+                    bar.set_postfix(reward=f"{reward:.1f}", survival=f"{survival:.3f}",
+                                    refresh=False)
+                if _crossed(before, self.episodes, cfg.eval_interval):
+                    self.evaluate()
+                if _crossed(before, self.episodes, cfg.checkpoint_interval):
+                    self.save()
+                self.logger.flush()
+            if not self.last_eval or self.last_eval.get("episode") != self.episodes:
+                self.evaluate()
+            if not (self.run_dir / "checkpoints" / checkpoint_name(self.episodes)).exists():
+                self.save()
+        finally:
+            bar.close()
+            self.logger.close()
+        self._write_summary()
+        return self.last_eval
+
+    def _round(self) -> tuple[list[dict[str, Any]], dict[str, float]]:
+        """T batched steps from a fresh, seeded reset (Algorithm 1 lines 8-29, for B envs)."""
+        cfg, env, b = self.cfg, self.env, self.cfg.num_envs
+        obs, info = env.reset(seed=round_seed(cfg.seed, self.rounds, b))
+        state = info["state"]
+        self.noise.reset(np.ones(b, dtype=bool))
+        rows: list[dict[str, Any]] = []
+        sums: dict[str, torch.Tensor] = {}
+        counts: dict[str, int] = {}
+        store_state = self.buffer.state is not None
+        for _ in range(self.episode_steps):
+            if self.env_steps < cfg.warmup_steps:
+                actions = self.rng.uniform(-1.0, 1.0, self.noise.shape)
+            else:  # eq. 16: mu_j(o_j) + xi_j, kept inside the action bounds
+                actions = np.clip(self.learner.act(obs) + self.noise.sample(self.env_steps),
+                                  -1.0, 1.0)
+            sigma = self.noise.sigma(self.env_steps)
+            next_obs, rewards, term, _, infos = env.step(actions)
+            # Store the *true* next observation (final_observation where an env just ended) and
+            # only termination as terminal: truncation at the step limit bootstraps.
+            self.buffer.add(obs, actions, rewards, infos["final_observation"], term,
+                            state if store_state else None,
+                            infos["final_state"] if store_state else None)
+            self.env_steps += b
+            done = infos["episode_done"]
+            if done.any():
+                self.noise.reset(done)
+                for i in np.flatnonzero(done):
+                    self.episodes += 1
+                    row = {"episode": self.episodes, "env_steps": self.env_steps,
+                           "updates": self.updates, "sigma": round(sigma, 6)}
+                    row.update({k: float(v[i]) for k, v in infos["episode"].items()})
+                    rows.append(row)
+            obs, state = next_obs, infos["state"]
+            if len(self.buffer) >= cfg.learning_starts:
+                self.learn_steps += b
+                due = int(cfg.utd_ratio * self.learn_steps) - self.updates
+                for _ in range(due):
+                    out = self.learner.update(self.buffer.sample(cfg.batch_size,
+                                                                 self.learner.gen))
+                    for k, v in out.items():
+                        sums[k] = sums[k] + v if k in sums else v
+                        counts[k] = counts.get(k, 0) + 1
+                self.updates += max(due, 0)
+        self.rounds += 1
+        stats = {k: float("nan") for k in STAT_KEYS}  # fixed CSV columns, NaN before learning
+        stats.update({k: float(v) / counts[k] for k, v in sums.items()})
+        return rows, stats
+
+    # ------------------------------------------------------------------ evaluation
+    def policy(self) -> LearnedPolicy:
+        return LearnedPolicy(self.learner.actor, f"{self.cfg.algo}@{self.episodes}",
+                             self.spec.obs_dim, self.spec.num_agents, self.env_cfg,
+                             self.cfg.device)
+
+    def eval_seeds(self) -> list[int]:
+        return held_out_seeds(self.cfg.eval_episodes)
+
+    def evaluate(self) -> dict[str, float]:
+        """Deterministic actors on the held-out seeds; logged to eval.csv and TensorBoard."""
+        seeds = self.eval_seeds()
+        if self.env_cfg is not None:
+            res = evaluate_bssn(self.policy(), self.env_cfg, seeds)
+        else:
+            res = summarize(run_episodes(self.make_env(len(seeds)), self.policy(), seeds))
+        row = {"episode": self.episodes, "env_steps": self.env_steps, **res}
+        self.logger.evaluation(row)
+        self.last_eval = row
+        return row
+
+    # ------------------------------------------------------------------ state
+    def state_dict(self, with_buffer: bool | None = None) -> dict[str, Any]:
+        """Everything needed to continue exactly (see :mod:`mcec.algos.checkpoint`)."""
+        with_buffer = self.cfg.save_buffer if with_buffer is None else with_buffer
+        import mcec
+
+        return {
+            "config": {"train": self.cfg.model_dump(mode="json"),
+                       "env": self.env_cfg.model_dump(mode="json") if self.env_cfg else None},
+            "spaces": self.spaces,
+            "learner": self.learner.state_dict(),
+            "noise": self.noise.state_dict(),
+            "rng": {"explore": self.rng.bit_generator.state},
+            "counters": {"episodes": self.episodes, "env_steps": self.env_steps,
+                         "rounds": self.rounds, "learn_steps": self.learn_steps,
+                         "updates": self.updates, "wall_s": self.wall_s},
+            "buffer": self.buffer.state_dict() if with_buffer else None,
+            "versions": {"mcec": str(mcec.__version__), "torch": str(torch.__version__)},
+        }
+
+    def load_state_dict(self, d: dict[str, Any]) -> None:
+        self.learner.load_state_dict(d["learner"])
+        self.noise.load_state_dict(d["noise"])
+        self.rng.bit_generator.state = d["rng"]["explore"]
+        c = d["counters"]
+        self.episodes, self.env_steps, self.rounds = c["episodes"], c["env_steps"], c["rounds"]
+        self.learn_steps, self.updates, self.wall_s = c["learn_steps"], c["updates"], c["wall_s"]
+        if d.get("buffer") is not None:
+            self.buffer.load_state_dict(d["buffer"])
+        elif self.learn_steps > 0:
+            import warnings
+
+            warnings.warn("checkpoint has no replay buffer: the resumed run starts with an "
+                          "empty one and will not match an uninterrupted run", stacklevel=2)
+
+    def save(self) -> Path:
+        path = self.run_dir / "checkpoints" / checkpoint_name(self.episodes)
+        return save_checkpoint(path, self.state_dict(), keep=self.cfg.keep_checkpoints)
+
+    def _write_summary(self) -> None:
+        summary = {"episodes": self.episodes, "env_steps": self.env_steps,
+                   "updates": self.updates, "wall_s": round(self.wall_s, 2),
+                   "env_steps_per_s": round(self.env_steps / max(self.wall_s, 1e-9), 1),
+                   "final_eval": self.last_eval}
+        (self.run_dir / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+
+
+def _crossed(before: int, after: int, interval: int) -> bool:
+    """Whether a multiple of ``interval`` lies in (before, after]."""
+    return interval > 0 and after // interval > before // interval

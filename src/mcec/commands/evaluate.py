@@ -1,0 +1,150 @@
+"""``mcec evaluate``: run controllers on the fixed evaluation seeds, print the Table 2 comparison,
+write a run folder (see :mod:`mcec.evaluation.runfolder`).
+
+``--set`` takes environment keys (``scenario.num_nodes=80``) and controller parameters:
+``controller.KEY=VALUE`` sets KEY of the controller (with ``--controller all``: of every controller
+that has KEY), ``controller.NAME.KEY=VALUE`` of controller NAME only.
+"""
+
+from __future__ import annotations
+
+import argparse
+import inspect
+import sys
+from pathlib import Path
+from typing import Any
+
+from mcec.commands.common import add_env_args, overrides
+from mcec.config import ConfigError
+
+PREFIX = "controller."
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("evaluate", help="evaluate controllers on the evaluation seeds",
+                       description=__doc__)
+    who = p.add_mutually_exclusive_group(required=True)
+    who.add_argument("--controller", help="registered controller, or 'all' for every heuristic")
+    who.add_argument("--policy", type=Path, metavar="RUN_OR_CHECKPOINT",
+                     help="a trained policy: run folder or checkpoint (mcec.algos.policy)")
+    add_env_args(p)
+    p.add_argument("--seeds", type=int, default=10,
+                   help="number of evaluation seeds 1_000_000, 1_000_001, ... (default 10)")
+    p.add_argument("--episodes", type=int, default=1,
+                   help="consecutive episodes per seed (default 1)")
+    p.add_argument("--timeseries-episodes", type=int, default=1,
+                   help="first episodes of each seed recorded slot by slot (default 1)")
+    p.add_argument("--out", type=Path, default=None,
+                   help="run folder (default runs/evaluate/<controller>)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.set_defaults(func=run)
+
+
+def split_overrides(items: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
+    """(environment overrides, ``controller.`` overrides with the prefix removed)."""
+    env = {k: v for k, v in items.items() if not k.startswith(PREFIX)}
+    ctl = {k[len(PREFIX):]: v for k, v in items.items() if k.startswith(PREFIX)}
+    return env, ctl
+
+
+def accepted_keys(name: str) -> set[str]:
+    """Parameter names controller ``name`` accepts (its config's fields, or its arguments)."""
+    from mcec.policies import make_policy
+
+    policy = make_policy(name)
+    cfg = getattr(policy, "config", None)
+    if cfg is not None and hasattr(type(cfg), "model_fields"):
+        return set(type(cfg).model_fields)
+    params = inspect.signature(type(policy)).parameters
+    return {k for k, p in params.items() if p.kind in (p.POSITIONAL_OR_KEYWORD, p.KEYWORD_ONLY)}
+
+
+def controller_kwargs(names: list[str], ctl: dict[str, Any]) -> dict[str, dict[str, Any]]:
+    """Distribute ``controller.`` overrides over the controllers of the run (see module doc)."""
+    from mcec.policies import registered
+
+    out: dict[str, dict[str, Any]] = {n: {} for n in names}
+    known = set(registered())
+    for key, value in ctl.items():
+        head, sep, rest = key.partition(".")
+        if sep and head in known:
+            if head not in out:
+                raise ConfigError(f"{PREFIX}{key}: controller {head!r} is not in this run")
+            out[head][rest] = value
+        elif len(names) == 1:
+            out[names[0]][key] = value  # the controller's config rejects unknown keys
+        else:
+            takers = [n for n in names if key in accepted_keys(n)]
+            if not takers:
+                raise ConfigError(f"{PREFIX}{key}: no controller of this run has this parameter")
+            for n in takers:
+                out[n][key] = value
+    return out
+
+
+def _load_trained(path: Path, cfg: Any) -> Any:
+    try:
+        from mcec.algos.policy import load_policy
+    except ModuleNotFoundError as exc:
+        if exc.name not in ("mcec.algos", "mcec.algos.policy"):
+            raise
+        raise ConfigError(
+            "--policy needs mcec.algos.policy.load_policy (the trainers' package), which this "
+            "installation lacks; evaluate a heuristic with --controller instead"
+        ) from None
+    return load_policy(path, cfg)
+
+
+def run(args: argparse.Namespace) -> int:
+    from rich.console import Console
+
+    from mcec.config import load_env_config
+    from mcec.evaluation import eval_seeds, evaluate, write_run
+    from mcec.evaluation.report import tables
+    from mcec.policies import make_policy
+    from mcec.policies.heuristics import BASELINES
+
+    if args.seeds < 1 or args.episodes < 1 or args.timeseries_episodes < 0:
+        raise ConfigError("--seeds and --episodes must be >= 1, --timeseries-episodes >= 0")
+    env_over, ctl = split_overrides(overrides(args))
+    cfg = load_env_config(args.preset, env_over)
+    seeds = eval_seeds(args.seeds)
+    if args.policy is not None:
+        if ctl:
+            raise ConfigError(f"{PREFIX}* overrides apply to --controller, not --policy")
+        policies = [_load_trained(args.policy, cfg)]
+        label = args.policy.stem or "policy"
+    else:
+        names = list(BASELINES) if args.controller == "all" else [args.controller]
+        kwargs = controller_kwargs(names, ctl)
+        try:
+            policies = [make_policy(n, **kwargs[n]) for n in names]
+        except ConfigError:
+            raise
+        except ValueError as exc:  # an unknown name, with the registry's suggestion
+            raise ConfigError(str(exc)) from None
+        except TypeError as exc:  # a controller without a config model got an unknown argument
+            raise ConfigError(f"{PREFIX}*: {exc}") from None
+        label = args.controller
+    results = []
+    for i, pol in enumerate(policies):
+        desc = f"[{i + 1}/{len(policies)}] {pol.name}"
+        results.append(evaluate(pol, cfg, seeds, args.episodes, args.timeseries_episodes,
+                                progress=not args.no_progress, desc=desc))
+    out = args.out or Path("runs") / "evaluate" / label
+    summary = write_run(out, results, cfg, seeds, args.episodes, settings={
+        "preset": str(args.preset), "overrides": env_over, "controller_overrides": ctl,
+        "timeseries_episodes": args.timeseries_episodes})
+    console = Console()
+    if not console.is_terminal:  # a file or pipe: do not wrap the table at 80 columns
+        console = Console(width=200)
+    title = f"{label} on {args.preset}, {args.seeds} seeds x {args.episodes} episodes"
+    for t in tables(summary, title):
+        console.print(t)
+    for r in results:
+        extra = "".join(f", {k} {v:.2f}" if k.endswith("_s") else f", {k} {v:.0f}"
+                        for k, v in r.policy_timings.items())
+        print(f"{r.controller}: {r.wall_s:.1f} s (decisions {r.decide_s:.1f} s, "
+              f"simulator {r.step_s:.1f} s{extra})", file=sys.stderr)
+    print(f"run folder: {out}")
+    return 0

@@ -1,0 +1,154 @@
+"""What the target-based heuristics share: their config, per-UAV targets, release and claiming.
+
+Every heuristic here keeps one target node per UAV, a (B, M) int array (-1: none), flies to it with
+:func:`mcec.policies.steering.steer_to_nodes`, hovers over it until the node reaches
+``target_level * E_cap`` (or dies), then releases it. Subclasses only decide which free UAV takes
+which requesting node, in :meth:`TargetController.assign`. All of them read the simulator's true
+state (``information = "global"``), as the paper's baselines do.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any, ClassVar
+
+import numpy as np
+from numpy.typing import NDArray
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+from mcec.config import EnvConfig, build
+from mcec.policies.base import Information
+from mcec.policies.steering import steer_to_nodes
+from mcec.sim.state import EnvState
+
+if TYPE_CHECKING:
+    from mcec.envs.vector import BSSNVecEnv
+
+Int = NDArray[np.int64]
+Bool = NDArray[np.bool_]
+F = NDArray[np.float64]
+
+ARRIVE_TOL_M = 1e-3
+"""A UAV within this horizontal distance of its target is over it (the steering lands exactly)."""
+
+
+class HeuristicConfig(BaseModel):
+    """Parameters every target-based heuristic has (fractions of the capacitor E_cap)."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid", allow_inf_nan=False)
+
+    request_threshold: float = Field(
+        0.9, gt=0, lt=1, description="A living node requests charge when E < this * E_cap "
+        "(tuned on training seeds, docs/baselines.md)."
+    )
+    target_level: float = Field(
+        1.0, gt=0, le=1, description="A UAV hovers over its node until E >= this * E_cap."
+    )
+
+    @model_validator(mode="after")
+    def _levels(self) -> HeuristicConfig:
+        if self.target_level <= self.request_threshold:  # else a released node requests again
+            raise ValueError("target_level must exceed request_threshold")
+        return self
+
+
+def requests(state: EnvState, cfg: EnvConfig, threshold: float) -> Bool:
+    """(B, N) living nodes whose energy is below ``threshold * E_cap``."""
+    return state.alive & (state.energy < threshold * cfg.nodes.capacitor_j)
+
+
+def greedy_match(cost: F, free: Bool) -> Int:
+    """Greedy one-to-one matching, vectorized over environments.
+
+    Repeatedly takes the cheapest (UAV, node) pair among free UAVs and unclaimed nodes, M rounds.
+
+    Args:
+        cost: (B, M, N) cost of UAV j taking node n; ``inf`` where it may not.
+        free: (B, M) UAVs that may take a node.
+    Returns:
+        (B, M) node per UAV, -1 where a UAV got none; no node appears twice in an environment.
+    """
+    b, m, n = cost.shape
+    c = np.where(free[..., None], cost, np.inf)
+    out = np.full((b, m), -1, dtype=np.int64)
+    rows = np.arange(b)
+    for _ in range(m):
+        flat = c.reshape(b, m * n).argmin(axis=1)
+        j, k = flat // n, flat % n
+        ok = np.isfinite(c[rows, j, k])
+        if not ok.any():
+            break
+        out[rows[ok], j[ok]] = k[ok]
+        c[rows[ok], j[ok], :] = np.inf
+        c[rows[ok], :, k[ok]] = np.inf
+    return out
+
+
+class TargetController:
+    """Base class: per-UAV targets, release at ``target_level``, steering.
+
+    Subclasses set ``name``, ``config_cls`` and implement :meth:`assign`; :meth:`on_reset` lets
+    them rebuild per-episode structures (zones, plans).
+    """
+
+    name: ClassVar[str] = "target"
+    information: Information = "global"
+    config_cls: ClassVar[type[HeuristicConfig]] = HeuristicConfig
+
+    def __init__(self, **kwargs: Any) -> None:
+        self.config = build(self.config_cls, kwargs, prefix="controller")
+        self.target: Int = np.full((0, 0), -1, dtype=np.int64)  # (B, M), -1: none
+
+    # ------------------------------------------------------------------ protocol
+    def reset(self, env: BSSNVecEnv, mask: Bool) -> None:
+        """Drop the targets (and subclass memory) of the environments where ``mask`` is True."""
+        mask = np.asarray(mask, dtype=bool)
+        if self.target.shape != (env.num_envs, env.num_agents):
+            self.target = np.full((env.num_envs, env.num_agents), -1, dtype=np.int64)
+            mask = np.ones(env.num_envs, dtype=bool)
+        self.target[mask] = -1
+        self.on_reset(env, mask)
+
+    def act(self, obs: NDArray[np.float32], env: BSSNVecEnv) -> F:
+        """(B, M, obs_dim) observations (unused) -> (B, M, 3) actions; reads ``env.core.state``."""
+        if self.target.shape != (env.num_envs, env.num_agents):
+            self.reset(env, np.ones(env.num_envs, dtype=bool))
+        s, cfg = env.core.state, env.cfg
+        self.release(s, cfg)
+        self.assign(s, cfg)
+        return steer_to_nodes(s, self.target, cfg)
+
+    # ------------------------------------------------------------------ hooks
+    def on_reset(self, env: BSSNVecEnv, mask: Bool) -> None:
+        """Per-episode set-up of the masked environments (their state is the new episode's)."""
+
+    def assign(self, state: EnvState, cfg: EnvConfig) -> None:
+        """Fill ``self.target`` for the UAVs that need a node (in place)."""
+        raise NotImplementedError
+
+    # ------------------------------------------------------------------ helpers
+    def done(self, state: EnvState, cfg: EnvConfig, nodes: Int) -> Bool:
+        """Whether each entry of ``nodes`` (B, M) needs no (more) charge: none, dead, or at
+        ``target_level``."""
+        idx = np.maximum(nodes, 0)
+        rows = np.arange(nodes.shape[0])[:, None]
+        full = state.energy[rows, idx] >= self.config.target_level * cfg.nodes.capacitor_j - 1e-9
+        return (nodes < 0) | ~state.alive[rows, idx] | full
+
+    def release(self, state: EnvState, cfg: EnvConfig) -> None:
+        """Clear finished targets and those of UAVs whose battery is empty."""
+        drop = self.done(state, cfg, self.target) | (state.battery <= 0.0)
+        self.target[drop] = -1
+
+    def over_target(self, state: EnvState) -> Bool:
+        """(B, M) UAVs hovering over their target node (charging it or about to)."""
+        rows = np.arange(self.target.shape[0])[:, None]
+        xy = state.node_xy[rows, np.maximum(self.target, 0)]
+        d = xy - state.uav_pos[..., :2]
+        return (self.target >= 0) & (np.einsum("bmk,bmk->bm", d, d) <= ARRIVE_TOL_M**2)
+
+    def claimed(self, keep: Bool, n: int) -> Bool:
+        """(B, N) nodes targeted by a UAV where ``keep`` (B, M) is True."""
+        b = self.target.shape[0]
+        out = np.zeros((b, n + 1), dtype=bool)
+        out[np.arange(b)[:, None], np.where(keep & (self.target >= 0), self.target, n)] = True
+        return out[:, :n]

@@ -1,0 +1,105 @@
+"""Checkpoints: round trip, atomic rotation, and clear rejection of bad files."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+import torch
+from algos_helpers import tiny_cfg
+
+from mcec.algos import CheckpointError, Trainer, bssn_factory, load_checkpoint, save_checkpoint
+from mcec.algos.checkpoint import list_checkpoints, resolve_checkpoint
+from mcec.algos.spec import space_fingerprint
+from mcec.config import EnvConfig, load_env_config
+
+
+@pytest.fixture
+def trained(tmp_path: Path, env_cfg: EnvConfig) -> Trainer:
+    tr = Trainer(tiny_cfg(episodes=4, eval_interval=0), bssn_factory(env_cfg), tmp_path / "run",
+                 env_cfg)
+    tr.train()
+    return tr
+
+
+def test_round_trip_restores_everything(trained: Trainer, tmp_path: Path) -> None:
+    ckpt = resolve_checkpoint(trained.run_dir)
+    payload = load_checkpoint(ckpt, spaces=trained.spaces)
+    assert payload["counters"]["episodes"] == 4
+    again = Trainer.resume(trained.run_dir)
+    for name in ("actor", "critic", "actor_target", "critic_target"):
+        a = getattr(trained.learner, name).state_dict()
+        b = getattr(again.learner, name).state_dict()
+        assert all(torch.equal(a[k], b[k]) for k in a)
+    assert again.learner.gen.get_state().equal(trained.learner.gen.get_state())
+    assert again.rng.bit_generator.state == trained.rng.bit_generator.state
+    assert again.noise.rng.bit_generator.state == trained.noise.rng.bit_generator.state
+    assert len(again.buffer) == len(trained.buffer)
+    assert torch.equal(again.buffer.obs[: len(again.buffer)],
+                       trained.buffer.obs[: len(trained.buffer)])
+    assert (again.env_steps, again.updates) == (trained.env_steps, trained.updates)
+
+
+def test_keeps_the_last_k_and_sweeps_temporaries(tmp_path: Path) -> None:
+    folder = tmp_path / "ck"
+    folder.mkdir()
+    (folder / ".ckpt-00000001.pt.tmp-999999").write_bytes(b"partial")
+    for ep in range(1, 5):
+        save_checkpoint(folder / f"ckpt-{ep:08d}.pt", {"x": torch.ones(2) * ep}, keep=2)
+    assert [p.name for p in list_checkpoints(folder)] == ["ckpt-00000003.pt", "ckpt-00000004.pt"]
+    assert not list(folder.glob(".*tmp*"))
+    assert load_checkpoint(folder / "ckpt-00000004.pt")["x"].tolist() == [4.0, 4.0]
+
+
+def _bad_files(tmp_path: Path, good: Path) -> dict[str, Path]:
+    raw = good.read_bytes()
+    truncated = tmp_path / "truncated.pt"
+    truncated.write_bytes(raw[: len(raw) // 2])
+    flipped = tmp_path / "flipped.pt"
+    data = bytearray(raw)
+    mid = len(data) // 2  # inside the stored payload bytes
+    data[mid] ^= 0xFF
+    flipped.write_bytes(bytes(data))
+    foreign = tmp_path / "foreign.pt"
+    torch.save({"state_dict": {"w": torch.zeros(3)}}, foreign)
+    garbage = tmp_path / "garbage.pt"
+    garbage.write_bytes(b"not a checkpoint at all" * 10)
+    return {"truncated": truncated, "flipped": flipped, "foreign": foreign, "garbage": garbage}
+
+
+@pytest.mark.parametrize("kind,needle", [("truncated", "unreadable"), ("flipped", "sha256"),
+                                         ("foreign", "not an mcec checkpoint"),
+                                         ("garbage", "unreadable")])
+def test_bad_files_are_rejected_naming_the_file(trained: Trainer, tmp_path: Path, kind: str,
+                                                needle: str) -> None:
+    good = resolve_checkpoint(trained.run_dir)
+    bad = _bad_files(tmp_path, good)[kind]
+    with pytest.raises(CheckpointError, match=needle) as err:
+        load_checkpoint(bad)
+    assert str(bad) in str(err.value)
+    load_checkpoint(good)  # the previous checkpoint stays usable
+
+
+def test_corrupt_newest_checkpoint_blocks_resume_but_older_one_works(trained: Trainer) -> None:
+    folder = trained.run_dir / "checkpoints"
+    older, newest = list_checkpoints(folder)[-2:]
+    newest.write_bytes(newest.read_bytes()[:100])
+    with pytest.raises(CheckpointError, match=newest.name):
+        Trainer.resume(trained.run_dir)
+    assert Trainer.resume(older).episodes == 2
+
+
+def test_spaces_mismatch_is_rejected(trained: Trainer) -> None:
+    ckpt = resolve_checkpoint(trained.run_dir)
+    other = load_env_config("paper", {"scenario.num_nodes": 30, "scenario.episode_steps": 20})
+    env = bssn_factory(other)(1)
+    with pytest.raises(CheckpointError, match=r"obs_shape: checkpoint \[164\], env \[124\]"):
+        load_checkpoint(ckpt, spaces=space_fingerprint(env))
+
+
+def test_missing_checkpoint(tmp_path: Path) -> None:
+    with pytest.raises(CheckpointError, match="no such"):
+        load_checkpoint(tmp_path / "nope.pt")
+    (tmp_path / "empty").mkdir()
+    with pytest.raises(CheckpointError, match="no checkpoint"):
+        resolve_checkpoint(tmp_path / "empty")

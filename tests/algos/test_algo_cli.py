@@ -1,0 +1,45 @@
+"""`mcec train` end to end with a tiny budget, its resume, and `mcec evaluate --policy`."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+import yaml
+
+from mcec.cli import main
+
+TINY = ["--set", "scenario.episode_steps=20", "--set", "episodes=4", "--set", "num_envs=2",
+        "--set", "batch_size=32", "--set", "warmup_steps=40", "--set", "buffer_size=1000",
+        "--set", "train.network.actor_hidden=[16,16]", "--set", "network.critic_hidden=[16,16]",
+        "--set", "eval_episodes=2", "--set", "checkpoint_interval=2", "--set", "tensorboard=false"]
+
+
+def test_train_resume_and_evaluate(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    out = tmp_path / "run"
+    assert main(["train", "--algo", "iddpg", "--seed", "3", "--out", str(out), "--no-progress",
+                 *TINY]) == 0
+    assert "final evaluation" in capsys.readouterr().out
+    cfg = yaml.safe_load((out / "config.yaml").read_text())
+    assert cfg["train"]["algo"] == "iddpg" and cfg["train"]["seed"] == 3
+    assert cfg["train"]["network"]["actor_hidden"] == [16, 16]
+    assert cfg["env"]["scenario"]["episode_steps"] == 20
+    assert (out / "metrics.csv").read_text().count("\n") == 5  # header + 4 episodes
+    assert main(["train", "--resume", str(out), "--no-progress"]) == 0  # already complete
+    assert main(["train", "--out", str(out), *TINY]) == 2  # refuses to overwrite a run
+    assert "already holds a run" in capsys.readouterr().err
+
+    ev = tmp_path / "ev"
+    assert main(["evaluate", "--policy", str(out), "--set", "scenario.episode_steps=20",
+                 "--seeds", "2", "--out", str(ev), "--no-progress"]) == 0
+    assert (ev / "summary.csv").is_file()
+
+
+def test_bad_keys_and_bad_checkpoints_are_clear_errors(tmp_path: Path,
+                                                       capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["train", "--set", "train.actor_lrr=1", "--out", str(tmp_path / "x")]) == 2
+    assert "train.actor_lrr: unknown key" in capsys.readouterr().err
+    foreign = tmp_path / "foreign.pt"
+    foreign.write_bytes(b"junk")
+    assert main(["train", "--resume", str(foreign)]) == 2
+    assert f"{foreign}: unreadable" in capsys.readouterr().err

@@ -1,0 +1,161 @@
+"""The batched update is MADDPG: equal to a per-agent loop, local critics for IDDPG, eq. (22)'s
+target with bootstrapping on truncation only, TD3's smoothing inside the action bounds."""
+
+from __future__ import annotations
+
+import pytest
+import torch
+from torch import nn
+
+from mcec.algos import NetworkConfig, TrainConfig
+from mcec.algos.buffer import Batch
+from mcec.algos.learner import Learner, clip_grad_per_network
+from mcec.algos.networks import StackedMLP
+from mcec.algos.spec import AgentSpec
+from mcec.bench.train import LoopMADDPG, random_batch
+
+SPEC = AgentSpec(num_agents=3, obs_dim=7, act_dim=3, state_dim=5)
+
+
+def cfg(**kw: object) -> TrainConfig:
+    net = NetworkConfig(actor_hidden=(16, 16), critic_hidden=(16, 16), final_layer_init=0.3)
+    return TrainConfig(network=net, **kw)  # type: ignore[arg-type]
+
+
+def learner(c: TrainConfig, seed: int = 0) -> Learner:
+    return Learner(c, SPEC, torch.Generator().manual_seed(seed))
+
+
+def params_of(stacked: StackedMLP, g: int) -> list[torch.Tensor]:
+    """Slice g as nn.Linear parameters (weight (out, in), bias), the critic's two-input first
+    layer as one layer on the concatenated input."""
+    out = []
+    for i, layer in enumerate([*stacked.layers, stacked.out]):
+        w = layer.weight[g]
+        if i == 0 and stacked.extra is not None:
+            w = torch.cat([w, stacked.extra.weight[g]], dim=0)
+        assert layer.bias is not None
+        out += [w.T, layer.bias[g, 0]]
+    return out
+
+
+def copy_into(stacked: StackedMLP, g: int, seq: nn.Sequential) -> None:
+    with torch.no_grad():
+        for t, p in zip(params_of(stacked, g), seq_params(seq), strict=True):
+            p.copy_(t)
+
+
+def seq_params(seq: nn.Sequential) -> list[torch.Tensor]:
+    return [t for m in seq if isinstance(m, nn.Linear) for t in (m.weight, m.bias)]
+
+
+def test_batched_update_equals_per_agent_loop() -> None:
+    """Three MADDPG updates of the stacked learner and of M separate modules agree."""
+    c = cfg(action_reg=0.0, grad_clip_norm=0.5)
+    ours = learner(c)
+    loop = LoopMADDPG(c, SPEC, shared_targets=False)
+    for j in range(SPEC.num_agents):
+        copy_into(ours.actor.mlp.net, j, loop.actors[j])
+        copy_into(ours.actor_target.mlp.net, j, loop.actor_t[j])
+        copy_into(ours.critic.mlp.net, j, loop.critics[j])
+        copy_into(ours.critic_target.mlp.net, j, loop.critic_t[j])
+    gen = torch.Generator().manual_seed(5)
+    for _ in range(3):
+        batch = random_batch(SPEC, 64, gen)
+        ours.update(batch)
+        loop.update(batch)
+    for j in range(SPEC.num_agents):
+        for mine, theirs in ((ours.actor, loop.actors[j]), (ours.critic, loop.critics[j]),
+                             (ours.actor_target, loop.actor_t[j]),
+                             (ours.critic_target, loop.critic_t[j])):
+            for a, b in zip(params_of(mine.mlp.net, j), seq_params(theirs), strict=True):
+                torch.testing.assert_close(a, b, rtol=1e-5, atol=1e-6)
+
+
+def _input_grads(algo: str) -> tuple[torch.Tensor, torch.Tensor]:
+    lr = learner(cfg(algo=algo))
+    gen = torch.Generator().manual_seed(1)
+    obs = torch.randn(3, 4, 7, generator=gen, requires_grad=True)
+    act = torch.randn(3, 4, 3, generator=gen, requires_grad=True)
+    q = lr.critic(*lr.critic_input(obs, act, None))  # (1, M, W)
+    q[0, 1].sum().backward()  # agent 1's critic only
+    assert obs.grad is not None and act.grad is not None
+    return obs.grad.abs().sum(dim=(1, 2)), act.grad.abs().sum(dim=(1, 2))
+
+
+def test_iddpg_critic_sees_only_its_own_agent() -> None:
+    g_obs, g_act = _input_grads("iddpg")
+    assert g_obs[1] > 0 and g_act[1] > 0
+    assert g_obs[0] == 0 and g_obs[2] == 0 and g_act[0] == 0 and g_act[2] == 0
+
+
+def test_maddpg_critic_sees_every_agent() -> None:
+    g_obs, g_act = _input_grads("maddpg")
+    assert (g_obs > 0).all() and (g_act > 0).all()
+
+
+def _batch(terminated: list[float], rewards: list[float]) -> Batch:
+    w = len(terminated)
+    gen = torch.Generator().manual_seed(2)
+    r = torch.tensor(rewards).expand(3, w).clone()
+    return Batch(torch.randn(3, w, 7, generator=gen), torch.zeros(3, w, 3), r,
+                 torch.randn(3, w, 7, generator=gen), torch.tensor(terminated), None, None)
+
+
+@pytest.mark.parametrize("algo", ["maddpg", "iddpg", "matd3"])
+def test_target_bootstraps_on_truncation_not_termination(algo: str) -> None:
+    """With Q' == 2.5 everywhere: z = r + 0.95 * 2.5 unless terminated, where z = r."""
+    lr = learner(cfg(algo=algo, gamma=0.95))
+    with torch.no_grad():
+        lr.critic_target.mlp.net.out.weight.zero_()
+        lr.critic_target.mlp.net.out.bias.fill_(2.5)
+    # transition 0 terminated, 1 truncated at the step limit (stored as not terminal), 2 ordinary
+    z = lr.td_target(_batch([1.0, 0.0, 0.0], [1.0, -2.0, 0.5]))
+    expected = torch.tensor([1.0, -2.0 + 0.95 * 2.5, 0.5 + 0.95 * 2.5]).expand(3, 3)
+    torch.testing.assert_close(z, expected)
+
+
+def test_reward_scale_applies_to_rewards_only() -> None:
+    lr = learner(cfg(gamma=0.5, reward_scale=0.1))
+    with torch.no_grad():
+        lr.critic_target.mlp.net.out.weight.zero_()
+        lr.critic_target.mlp.net.out.bias.fill_(4.0)
+    z = lr.td_target(_batch([0.0], [10.0]))
+    torch.testing.assert_close(z, torch.full((3, 1), 1.0 + 0.5 * 4.0))
+
+
+def test_matd3_smoothing_stays_in_action_bounds() -> None:
+    lr = learner(cfg(algo="matd3", target_noise=10.0, target_noise_clip=0.5))
+    seen: list[torch.Tensor] = []
+    lr.critic_target.register_forward_hook(lambda _m, inp, _o: seen.append(inp[1]))
+    batch = _batch([0.0] * 64, [0.0] * 64)
+    lr.td_target(batch)
+    acts = seen[0]  # the joint target action, (W, M * A)
+    assert acts.abs().max() <= 1.0
+    clean = lr.actor_target(batch.next_obs).transpose(0, 1).reshape(64, 9)
+    diff = (acts - clean).abs()
+    assert diff.max() <= 0.5 + 1e-6 and diff.max() > 0.1
+
+
+def test_matd3_delays_the_actor() -> None:
+    lr = learner(cfg(algo="matd3", policy_delay=2))
+    gen = torch.Generator().manual_seed(3)
+    outs = [lr.update(random_batch(SPEC, 16, gen)) for _ in range(4)]
+    assert ["actor_loss" in o for o in outs] == [False, True, False, True]
+
+
+def test_per_network_clipping_equals_clip_grad_norm() -> None:
+    gen = torch.Generator().manual_seed(4)
+    net = StackedMLP(3, 5, (8,), 2, "relu", 1.0, gen)
+    x = torch.randn(3, 6, 5, generator=gen) * torch.tensor([0.01, 1.0, 100.0]).view(3, 1, 1)
+    net(x).pow(2).sum().backward()
+    ref = [[p.grad[g].clone() for p in net.parameters()] for g in range(3)]  # type: ignore[index]
+    clip_grad_per_network(list(net.parameters()), 1.0)
+    for g in range(3):
+        grads = [r.clone().requires_grad_(False) for r in ref[g]]
+        params = [nn.Parameter(torch.zeros_like(r)) for r in grads]
+        for p, gr in zip(params, grads, strict=True):
+            p.grad = gr
+        nn.utils.clip_grad_norm_(params, 1.0)
+        for p, q in zip(params, net.parameters(), strict=True):
+            torch.testing.assert_close(p.grad, q.grad[g])  # type: ignore[index]

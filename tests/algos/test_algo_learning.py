@@ -1,0 +1,37 @@
+"""Slow checks that the trainer learns (``make test-expensive``)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from algos_helpers import tiny_cfg
+
+from mcec.algos import NetworkConfig, Trainer
+from mcec.algos.evaluate import held_out_seeds, run_episodes, summarize
+from mcec.algos.pettingzoo_adapter import PettingZooVecEnv
+
+simple_spread_v3 = pytest.importorskip("mpe2.simple_spread_v3")
+
+
+def spread(n: int) -> PettingZooVecEnv:
+    return PettingZooVecEnv([simple_spread_v3.parallel_env(continuous_actions=True, max_cycles=25)
+                             for _ in range(n)])
+
+
+@pytest.mark.expensive
+@pytest.mark.parametrize("algo", ["maddpg", "matd3"])
+def test_learns_simple_spread(tmp_path: Path, algo: str) -> None:
+    """On mpe2's cooperative navigation the trained team beats the untrained one clearly."""
+    cfg = tiny_cfg(algo=algo, episodes=3000, num_envs=8, warmup_steps=2000, batch_size=256,
+                   buffer_size=100_000, utd_ratio=0.125, actor_lr=1e-3, critic_lr=1e-3,
+                   eval_interval=0, eval_episodes=16, checkpoint_interval=0,
+                   network=NetworkConfig(actor_hidden=(64, 64), critic_hidden=(64, 64)),
+                   noise={"sigma_start": 0.3, "sigma_end": 0.05, "anneal_fraction": 0.6})
+    tr = Trainer(cfg, spread, tmp_path / algo)
+    seeds = held_out_seeds(16)
+    before = summarize(run_episodes(spread(16), tr.policy(), seeds))["episode_reward"]
+    after = tr.train()["episode_reward"]
+    assert np.isfinite(after)
+    assert after > before + 0.25 * abs(before), (before, after)

@@ -1,0 +1,53 @@
+"""Trained policies behind mcec's Policy protocol, through the evaluation harness."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from algos_helpers import tiny_cfg
+
+from mcec.algos import CheckpointError, Trainer, bssn_factory, load_policy
+from mcec.config import EnvConfig, load_env_config
+from mcec.envs.vector import BSSNVecEnv
+from mcec.policies.base import Policy
+
+
+@pytest.fixture
+def run(tmp_path: Path, env_cfg: EnvConfig) -> Path:
+    cfg = tiny_cfg(episodes=2, eval_interval=0)
+    Trainer(cfg, bssn_factory(env_cfg), tmp_path / "run", env_cfg).train()
+    return tmp_path / "run"
+
+
+def test_load_policy_gives_a_deterministic_local_policy(run: Path, env_cfg: EnvConfig) -> None:
+    pol = load_policy(run)
+    assert isinstance(pol, Policy) and pol.information == "local"
+    assert pol.env_config == env_cfg
+    env = BSSNVecEnv(env_cfg, 3)
+    obs, _ = env.reset(seed=0)
+    pol.reset(env, np.ones(3, dtype=bool))
+    a, b = pol.act(obs, env), pol.act(obs, env)
+    assert a.shape == (3, 3, 3) and np.array_equal(a, b) and np.abs(a).max() <= 1.0
+    ckpt = sorted((run / "checkpoints").glob("ckpt-*.pt"))[-1]
+    np.testing.assert_array_equal(load_policy(ckpt, env_cfg).act(obs, env), a)
+
+
+def test_runs_through_the_evaluation_harness(run: Path, env_cfg: EnvConfig) -> None:
+    from mcec.evaluation import eval_seeds, evaluate
+
+    res = evaluate(load_policy(run, env_cfg), env_cfg, eval_seeds(2))
+    assert len(res.episodes) == 2 and res.episodes["length"].eq(20).all()
+
+
+def test_wrong_env_is_rejected_with_the_training_settings(run: Path) -> None:
+    other = load_env_config("paper", {"scenario.episode_steps": 20,
+                                      "observation.see_teammates": True})
+    with pytest.raises(CheckpointError, match=r"observation\.see_teammates=False") as err:
+        load_policy(run, other)
+    assert "obs_shape" in str(err.value)
+    env = BSSNVecEnv(other, 1)
+    obs, _ = env.reset(seed=0)
+    with pytest.raises(ValueError, match="expects observations"):
+        load_policy(run).act(obs, env)
