@@ -38,6 +38,8 @@ def test_round_trip_restores_everything(trained: Trainer, tmp_path: Path) -> Non
     assert torch.equal(again.buffer.obs[: len(again.buffer)],
                        trained.buffer.obs[: len(trained.buffer)])
     assert (again.env_steps, again.updates) == (trained.env_steps, trained.updates)
+    assert again.train() == trained.last_eval  # complete: no second evaluation or checkpoint
+    assert (trained.run_dir / "eval.csv").read_text().count("\n") == 2
 
 
 def test_keeps_the_last_k_and_sweeps_temporaries(tmp_path: Path) -> None:

@@ -33,5 +33,6 @@ def test_learns_simple_spread(tmp_path: Path, algo: str) -> None:
     seeds = held_out_seeds(16)
     before = summarize(run_episodes(spread(16), tr.policy(), seeds))["episode_reward"]
     after = tr.train()["episode_reward"]
+    print(f"{algo} simple_spread episode reward: untrained {before:.1f}, trained {after:.1f}")
     assert np.isfinite(after)
     assert after > before + 0.25 * abs(before), (before, after)

@@ -109,6 +109,7 @@ class Trainer:
         self.episodes = self.env_steps = self.rounds = self.learn_steps = self.updates = 0
         self.wall_s = 0.0
         self.last_eval: dict[str, float] = {}
+        self.last_eval_episode = self.last_save_episode = -1
         if _resume_episode is None:
             self._write_config()
         self.logger = RunLogger(self.run_dir, cfg.tensorboard, _resume_episode)
@@ -172,10 +173,11 @@ class Trainer:
                 if _crossed(before, self.episodes, cfg.checkpoint_interval):
                     self.save()
                 self.logger.flush()
-            if not self.last_eval or self.last_eval.get("episode") != self.episodes:
+            final_eval = self.last_eval_episode != self.episodes
+            if final_eval:
                 self.evaluate()
-            if not (self.run_dir / "checkpoints" / checkpoint_name(self.episodes)).exists():
-                self.save()
+            if final_eval or self.last_save_episode != self.episodes:
+                self.save()  # (again) so that a resume knows the final evaluation happened
         finally:
             bar.close()
             self.logger.close()
@@ -249,7 +251,7 @@ class Trainer:
             res = summarize(run_episodes(self.make_env(len(seeds)), self.policy(), seeds))
         row = {"episode": self.episodes, "env_steps": self.env_steps, **res}
         self.logger.evaluation(row)
-        self.last_eval = row
+        self.last_eval, self.last_eval_episode = row, self.episodes
         return row
 
     # ------------------------------------------------------------------ state
@@ -267,7 +269,9 @@ class Trainer:
             "rng": {"explore": self.rng.bit_generator.state},
             "counters": {"episodes": self.episodes, "env_steps": self.env_steps,
                          "rounds": self.rounds, "learn_steps": self.learn_steps,
-                         "updates": self.updates, "wall_s": self.wall_s},
+                         "updates": self.updates, "wall_s": self.wall_s,
+                         "last_eval_episode": self.last_eval_episode},
+            "last_eval": dict(self.last_eval),
             "buffer": self.buffer.state_dict() if with_buffer else None,
             "versions": {"mcec": str(mcec.__version__), "torch": str(torch.__version__)},
         }
@@ -279,6 +283,9 @@ class Trainer:
         c = d["counters"]
         self.episodes, self.env_steps, self.rounds = c["episodes"], c["env_steps"], c["rounds"]
         self.learn_steps, self.updates, self.wall_s = c["learn_steps"], c["updates"], c["wall_s"]
+        self.last_eval_episode = c.get("last_eval_episode", -1)
+        self.last_eval = dict(d.get("last_eval") or {})
+        self.last_save_episode = self.episodes
         if d.get("buffer") is not None:
             self.buffer.load_state_dict(d["buffer"])
         elif self.learn_steps > 0:
@@ -288,7 +295,9 @@ class Trainer:
                           "empty one and will not match an uninterrupted run", stacklevel=2)
 
     def save(self) -> Path:
+        """Checkpoint now (between rounds); keeps the newest ``keep_checkpoints``."""
         path = self.run_dir / "checkpoints" / checkpoint_name(self.episodes)
+        self.last_save_episode = self.episodes
         return save_checkpoint(path, self.state_dict(), keep=self.cfg.keep_checkpoints)
 
     def _write_summary(self) -> None:
