@@ -51,3 +51,10 @@ def test_wrong_env_is_rejected_with_the_training_settings(run: Path) -> None:
     obs, _ = env.reset(seed=0)
     with pytest.raises(ValueError, match="expects observations"):
         load_policy(run).act(obs, env)
+
+
+def test_same_shape_but_other_observations_are_rejected(run: Path, env_cfg: EnvConfig) -> None:
+    # global_nodes keeps the observation's shape but changes what it means.
+    other = load_env_config(env_cfg, {"observation.global_nodes": True})
+    with pytest.raises(CheckpointError, match=r"--set observation\.global_nodes=False"):
+        load_policy(run, other)

@@ -284,3 +284,18 @@ def test_parse_overrides_rejects_malformed_items() -> None:
 def test_parsed_override_reaches_the_config() -> None:
     cfg = load_env_config("paper", parse_overrides(["nodes.consumption_std_w=1e-3"]))
     assert cfg.nodes.consumption_std_w == 0.001
+
+
+@pytest.mark.parametrize(
+    ("override", "field"),
+    [
+        ({"charging.effective_power_w": 500.0}, "charging.effective_power_w"),
+        ({"uav.safe_distance_m": 50.0}, "uav.start_spacing_m"),
+        ({"scenario.num_uavs": True}, "scenario.num_uavs"),
+    ],
+)
+def test_physically_inconsistent_or_mistyped_values_are_rejected(
+    override: dict[str, object], field: str
+) -> None:
+    with pytest.raises(mcec.ConfigError, match=field.replace(".", r"\.")):
+        mcec.load_env_config("paper", override)

@@ -47,3 +47,14 @@ def survival() -> dict[str, float]:
 @pytest.mark.parametrize("name", [n for n in BASELINES if n not in FLOORS])
 def test_heuristic_beats_idle_on_survival(name: str, survival: dict[str, float]) -> None:
     assert survival[name] > survival["idle"] + 0.2
+
+
+def test_random_floor_does_not_depend_on_the_batch() -> None:
+    from mcec.evaluation import eval_seeds
+
+    cfg = load_env_config("paper", {"scenario.episode_steps": 30})
+    seeds = eval_seeds(2)
+    alone = evaluate(make_policy("random"), cfg, seeds[:1], episodes=1).episodes
+    both = evaluate(make_policy("random"), cfg, seeds[::-1], episodes=1).episodes
+    row = both[both["seed"] == seeds[0]].iloc[0]
+    assert row["uav_energy_spent_j"] == alone.iloc[0]["uav_energy_spent_j"]

@@ -49,6 +49,10 @@ class NetworkConfig(_Frozen):
         for name in ("actor_hidden", "critic_hidden"):
             if any(w <= 0 for w in getattr(self, name)):
                 raise ValueError(f"{name}: every width must be positive")
+        if not self.critic_hidden:
+            # The critic's action branch joins at its first hidden layer: without one it would
+            # ignore the actions (and the actor would get no gradient).
+            raise ValueError("critic_hidden: needs at least one hidden layer")
         return self
 
 
@@ -118,9 +122,9 @@ class TrainConfig(_Frozen):
         200, ge=0, description="Episodes between deterministic evaluations (0: only at the end)."
     )
     eval_episodes: int = Field(
-        16, gt=0, description="Held-out episodes per evaluation: the first evaluation seeds of "
-        "mcec.evaluation (1_000_000, 1_000_001, ...), the ones `mcec evaluate --seeds N` uses; "
-        "training seeds stay below them."
+        16, gt=0, description="Held-out episodes per periodic evaluation, on the validation "
+        "block of evaluation seeds (mcec.evaluation.VALIDATION_START on), never the first ones "
+        "that `mcec evaluate --seeds N` reports; training seeds stay below all of them."
     )
     checkpoint_interval: int = Field(
         100, ge=0, description="Episodes between checkpoints (0: only at the end)."
@@ -136,6 +140,16 @@ class TrainConfig(_Frozen):
         default_factory=dict, description="Dotted env overrides the run applies on top of the "
         "preset (e.g. observation.see_teammates); stored in the resolved config."
     )
+
+    @model_validator(mode="after")
+    def _buffer(self) -> TrainConfig:
+        need = max(self.batch_size, self.warmup_steps, self.num_envs)
+        if self.buffer_size < need:
+            raise ValueError(
+                f"buffer_size: {self.buffer_size} can never reach the learning start "
+                f"(max(batch_size, warmup_steps, num_envs) = {need}); nothing would be learned"
+            )
+        return self
 
     @property
     def critic_scope(self) -> Literal["joint", "local"]:

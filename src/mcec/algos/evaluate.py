@@ -45,7 +45,8 @@ def summarize(rows: Sequence[dict[str, float]]) -> dict[str, float]:
     out = {k: float(np.mean([r[k] for r in rows])) for k in keys}
     for k in ("episode_reward", "survival_rate", "avg_residual_energy_j"):
         if k in rows[0]:
-            out[f"{k}_std"] = float(np.std([r[k] for r in rows]))
+            # ddof=1 as in mcec.evaluation.stats, so eval.csv and summary.csv agree
+            out[f"{k}_std"] = float(np.std([r[k] for r in rows], ddof=1)) if len(rows) > 1 else 0.0
     return out
 
 
@@ -64,7 +65,8 @@ def evaluate_bssn(policy: Any, env_cfg: EnvConfig, seeds: Sequence[int]) -> dict
 
 
 def held_out_seeds(count: int) -> list[int]:
-    """The first ``count`` evaluation seeds of :mod:`mcec.evaluation.seeds`."""
-    from mcec.evaluation import eval_seeds
+    """``count`` validation seeds: held-out evaluation seeds from
+    :data:`mcec.evaluation.VALIDATION_START` on, disjoint from the ones final results use."""
+    from mcec.evaluation import VALIDATION_START, eval_seeds
 
-    return eval_seeds(count)
+    return eval_seeds(count, start=VALIDATION_START)

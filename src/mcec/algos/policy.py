@@ -87,6 +87,12 @@ def load_policy(path: str | Path, env_cfg: EnvConfig | None = None) -> LearnedPo
                 hint = f". It was trained with: {' '.join(flags)}" if flags else ""
             raise CheckpointError(f"{ckpt}: the checkpoint's spaces do not match the "
                                   f"environment: {'; '.join(diff)}{hint}")
+        if trained_on is not None and trained_on.observation != env_cfg.observation:
+            # Same shapes, different meaning (global_nodes, node_frame, sensing radius, ...).
+            flags = [f"--set {k}={v}" for k, v in env_differences(trained_on, env_cfg)
+                     if k.startswith("observation.")]
+            raise CheckpointError(f"{ckpt}: the policy was trained on other observations than "
+                                  f"this environment gives; evaluate with {' '.join(flags)}")
     actor, cfg, sp = actor_from_payload(payload)
     return LearnedPolicy(actor, f"{cfg.algo}:{ckpt.parent.parent.name or ckpt.name}",
                          sp["obs_shape"][0], sp["num_agents"], env_cfg or trained_on)

@@ -28,6 +28,7 @@ from mcec.algos.buffer import ReplayBuffer
 from mcec.algos.checkpoint import (
     CheckpointError,
     checkpoint_name,
+    list_checkpoints,
     load_checkpoint,
     resolve_checkpoint,
     save_checkpoint,
@@ -143,6 +144,11 @@ class Trainer:
             raise CheckpointError(f"{ckpt}: the checkpoint's spaces do not match the "
                                   "environment: " + "; ".join(diff))
         trainer.load_state_dict(payload)
+        # Resuming from an older checkpoint abandons the newer ones' timeline (the CSVs were cut
+        # back to this point): set them aside so that no later lookup picks them.
+        for newer in list_checkpoints(ckpt.parent):
+            if newer.name > ckpt.name:
+                newer.rename(newer.with_name(f"abandoned-{newer.name}"))
         return trainer
 
     # ------------------------------------------------------------------ loop

@@ -16,7 +16,7 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 class _Frozen(BaseModel):
     model_config = ConfigDict(
-        frozen=True, extra="forbid", allow_inf_nan=False, validate_default=True
+        frozen=True, extra="forbid", allow_inf_nan=False, validate_default=True, strict=True
     )
 
 
@@ -229,6 +229,15 @@ class EnvConfig(_Frozen):
             raise ValueError("observation.sensing_radius_m: exceeds the area's diagonal")
         if self.uav.start_spacing_m * self.scenario.num_uavs > area * math.pi:
             raise ValueError("uav.start_spacing_m: the start ring does not fit in the area")
+        if self.charging.effective_power_w > self.charging.transmit_power_w:
+            raise ValueError(
+                "charging.effective_power_w: more than charging.transmit_power_w is received"
+            )
+        if self.scenario.num_uavs > 1 and self.uav.start_spacing_m <= self.uav.safe_distance_m:
+            raise ValueError(
+                "uav.start_spacing_m: must exceed uav.safe_distance_m, or the UAVs start in "
+                "collision (eq. 4)"
+            )
         if self.uav.altitude_mode == "free":
             lowest = self.uav.min_altitude_m + self.charging.delta_m
             alpha = self.charging.path_loss_exponent

@@ -15,13 +15,20 @@ Python API (the ``mcec evaluate`` command wraps it)::
 from mcec.evaluation.harness import EvalResult, evaluate
 from mcec.evaluation.report import REPORT_METRICS
 from mcec.evaluation.runfolder import summarize_results, write_run
-from mcec.evaluation.seeds import EVAL_SEED_BASE, TRAIN_SEED_LIMIT, check_train_seeds, eval_seeds
+from mcec.evaluation.seeds import (
+    EVAL_SEED_BASE,
+    TRAIN_SEED_LIMIT,
+    VALIDATION_START,
+    check_train_seeds,
+    eval_seeds,
+)
 from mcec.evaluation.stats import summarize, summary_table
 
 __all__ = [
     "EVAL_SEED_BASE",
     "REPORT_METRICS",
     "TRAIN_SEED_LIMIT",
+    "VALIDATION_START",
     "EvalResult",
     "check_train_seeds",
     "eval_seeds",

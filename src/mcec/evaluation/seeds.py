@@ -2,6 +2,8 @@
 
 - Evaluation seed k (k = 0, 1, 2, ...) is ``EVAL_SEED_BASE + k``: ``mcec evaluate --seeds S`` uses
   1_000_000 ... 1_000_000 + S - 1, always the same ones, so the same command gives the same numbers.
+- Validation during training uses indices from VALIDATION_START = 100,000 on, never the first
+  ones above.
 - Training (and tuning) seeds lie in [0, TRAIN_SEED_LIMIT). A vector env seeded with an int s
   seeds its environment b with s + b, so a trainer with B environments must keep s + B - 1 below
   the limit; :func:`check_train_seeds` says so.
@@ -17,6 +19,11 @@ EVAL_SEED_BASE = 1_000_000
 
 TRAIN_SEED_LIMIT = EVAL_SEED_BASE
 """Training seeds are the integers in [0, TRAIN_SEED_LIMIT)."""
+
+VALIDATION_START = 100_000
+"""Periodic evaluation during training uses evaluation seed indices from here on
+(``eval_seeds(n, start=VALIDATION_START)``), so that choosing a checkpoint or a hyperparameter
+from a training curve never selects on the seeds that final results are reported on."""
 
 
 def eval_seeds(count: int, start: int = 0) -> list[int]:

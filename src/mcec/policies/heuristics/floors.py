@@ -29,16 +29,29 @@ class IdlePolicy:
 
 @register("random")
 class RandomPolicy:
-    """Uniform random velocity commands in [-1, 1]^3, from its own seeded generator."""
+    """Uniform random velocity commands in [-1, 1]^3.
+
+    Each environment gets its own generator at every episode start, seeded from ``seed`` and
+    that episode's key, so an episode's commands depend only on its seed, not on the batch it
+    runs in.
+    """
 
     name = "random"
     information: Information = "local"
 
     def __init__(self, seed: int = 0) -> None:
-        self._rng = np.random.default_rng(seed)
+        self.seed = seed
+        self._rngs: list[np.random.Generator] = []
 
     def reset(self, env: BSSNVecEnv, mask: NDArray[np.bool_]) -> None:
-        """Stateless between episodes (the generator runs on)."""
+        """A fresh generator for each masked environment's new episode."""
+        keys = env.core.state.key
+        if len(self._rngs) != len(keys):
+            self._rngs = [np.random.default_rng([self.seed, int(k)]) for k in keys]
+        for b in np.flatnonzero(mask):
+            self._rngs[b] = np.random.default_rng([self.seed, int(keys[b])])
 
     def act(self, obs: NDArray[np.float32], env: BSSNVecEnv) -> NDArray[np.float64]:
-        return self._rng.uniform(-1.0, 1.0, size=(obs.shape[0], obs.shape[1], 3))
+        if len(self._rngs) != obs.shape[0]:
+            self.reset(env, np.ones(obs.shape[0], dtype=bool))
+        return np.stack([g.uniform(-1.0, 1.0, size=(obs.shape[1], 3)) for g in self._rngs])
