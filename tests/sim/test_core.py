@@ -434,3 +434,12 @@ def test_reset_draws_table_1_ranges() -> None:
     fixed.reset()
     np.testing.assert_array_equal(fixed.state.node_xy[0], fixed.state.node_xy[1])
     assert not np.array_equal(fixed.state.energy[0], fixed.state.energy[1])
+
+
+def test_delta_mode_rewards_the_change_of_mean_energy(scene: Any) -> None:
+    # Potential-based shaping: a hovering UAV adds 96 J to one of two nodes, both consume 0.64 J.
+    sc = scene(num_nodes=2, overrides={"reward.avg_mode": "delta", "reward.avg_weight": 100.0})
+    sc.nodes([[C_MID, C_MID], [0.0, 0.0]], [100.0, 300.0], [0.1, 0.1]).uavs([[C_MID, C_MID, H]])
+    _, rew, _, _, _ = sc.step()
+    change = (15.0 * DT - 2 * 0.1 * DT) / 2.0
+    assert rew[0, 0] == pytest.approx(100.0 * change / CAP, rel=1e-9)

@@ -38,7 +38,11 @@ def configs(draw: Any) -> dict[str, Any]:
         "nodes.revive_on_charge": draw(st.booleans()),
         "uav.altitude_mode": draw(st.sampled_from(["fixed", "free"])),
         "uav.battery_j": draw(st.sampled_from([1.08e6, 5e3])),
-        "uav.start_spacing_m": draw(st.sampled_from([0.0, 20.0])),
+        "uav.start_spacing_m": (spacing := draw(st.sampled_from([0.0, 20.0]))),
+        # stacked starts (spacing 0) only without a safety distance: the config rejects a start
+        # in collision
+        "uav.safe_distance_m": 0.0 if spacing == 0.0 else 10.0,
+        "reward.avg_mode": draw(st.sampled_from(["level", "delta"])),
         "charging.radius_m": draw(st.sampled_from([10.0, 50.0])),
         "reward.death_mode": draw(st.sampled_from(["event", "per_slot"])),
         "observation.sensing_radius_m": draw(st.sampled_from([0.0, 10.0, 80.0])),

@@ -12,7 +12,7 @@ from mcec.sim.core import BatchedCore, resolve_backend
 VARIANTS = {
     "paper": {},
     "revive+iid+per_slot": {"nodes.revive_on_charge": True, "nodes.consumption_process": "iid",
-                            "reward.death_mode": "per_slot"},
+                            "reward.death_mode": "per_slot", "reward.avg_mode": "delta"},
     "constant+free-altitude": {"nodes.consumption_process": "constant",
                                "uav.altitude_mode": "free"},
     "observation options": {"observation.see_teammates": True, "observation.share_memory": True,

@@ -173,6 +173,10 @@ class RewardConfig(_Frozen):
     """Eq. (14): r = w_avg r_avg + r_dead + r_collision."""
 
     avg_weight: float = Field(1.0, ge=0, description="Weight of r_avg (14a); the paper uses 1.")
+    avg_mode: Literal["level", "delta"] = Field(
+        "level", description="'level': r_avg = mean E / E_cap after the slot, eq. (14a); "
+        "'delta': its change over the slot (potential-based shaping, docs/model.md 'Reward')."
+    )
     death_penalty: float = Field(5.0, ge=0, description="lambda of (14b); > 1 per section 4.1.")
     collision_penalty: float = Field(10.0, ge=0, description="C of (14c); C >= lambda.")
     death_mode: Literal["event", "per_slot"] = Field(
@@ -233,7 +237,8 @@ class EnvConfig(_Frozen):
             raise ValueError(
                 "charging.effective_power_w: more than charging.transmit_power_w is received"
             )
-        if self.scenario.num_uavs > 1 and self.uav.start_spacing_m <= self.uav.safe_distance_m:
+        uc = self.uav
+        if self.scenario.num_uavs > 1 and 0 < uc.safe_distance_m >= uc.start_spacing_m:
             raise ValueError(
                 "uav.start_spacing_m: must exceed uav.safe_distance_m, or the UAVs start in "
                 "collision (eq. 4)"

@@ -231,6 +231,7 @@ class BatchedCore:
         flags[kernel.I_SHARED] = oc.share_memory
         flags[kernel.I_RELATIVE] = oc.node_frame == "relative"
         flags[kernel.I_TEAMMATES] = oc.see_teammates and self.m > 1
+        flags[kernel.I_AVG_DELTA] = rc.avg_mode == "delta"
         return p, flags
 
     # ----------------------------------------------------------------------------- step
@@ -309,6 +310,7 @@ class BatchedCore:
         charge = buf[:, :n]
 
         was_alive = s.alive
+        mean_before = s.energy.mean(axis=1)
         s.energy, s.alive, stored = physics.node_energy_update(
             s.energy, s.alive, charge, s.rate, dt, nc.capacitor_j, nc.revive_on_charge
         )
@@ -327,7 +329,8 @@ class BatchedCore:
         sense(s, dist2, cfg.observation.sensing_radius_m, self._memory_m == 1)
 
         mean_e = s.energy.mean(axis=1)  # row by row: the same result whatever the batch
-        r = rewards(mean_e * (1.0 / nc.capacitor_j), newly_dead, dead, colliding, cfg.reward)
+        avg_term = mean_e - mean_before if cfg.reward.avg_mode == "delta" else mean_e
+        r = rewards(avg_term * (1.0 / nc.capacitor_j), newly_dead, dead, colliding, cfg.reward)
         n_charging = charging.sum(axis=1)
         metrics: dict[str, NDArray[Any]] = {
             "avg_residual_energy_j": mean_e,

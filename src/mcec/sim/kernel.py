@@ -33,8 +33,8 @@ except ImportError:  # pragma: no cover - exercised only where numba is missing
 NUM_PARAMS = 31
 # Integer flags.
 (I_FIXED_ALT, I_REVIVE, I_PROCESS, I_DEATH_EVENT, I_GLOBAL, I_SHARED, I_RELATIVE,
- I_TEAMMATES) = range(8)
-NUM_FLAGS = 8
+ I_TEAMMATES, I_AVG_DELTA) = range(9)
+NUM_FLAGS = 9
 PROCESS_CODE = {"ou": 0, "constant": 1, "iid": 2}
 # Columns of the metrics output, in SLOT_METRICS order.
 NUM_METRICS = 12
@@ -164,7 +164,9 @@ def _step_range(
         newly_dead = 0
         alive_n = 0
         stored_sum = 0.0
+        before = 0.0
         for i in range(n):
+            before += energy[b, i]
             active = alive[b, i] or flags[I_REVIVE]
             was = alive[b, i]
             gross = energy[b, i] + charge[i] - rate[b, i] * dt
@@ -237,7 +239,8 @@ def _step_range(
         mean_e = s1 * (1.0 / n)
         dead = n - alive_n
         count = newly_dead if flags[I_DEATH_EVENT] else dead
-        team = p[P_WAVG] * (mean_e * (1.0 / p[P_CAP])) - p[P_LAMBDA] * count
+        avg_term = mean_e - before * (1.0 / n) if flags[I_AVG_DELTA] else mean_e
+        team = p[P_WAVG] * (avg_term * (1.0 / p[P_CAP])) - p[P_LAMBDA] * count
         for j in range(m):
             rewards[b, j] = team - (p[P_C] if colliding[j] else 0.0)
         metrics[b, 0] = mean_e

@@ -18,7 +18,8 @@ def rewards(
     """r_u = w r_avg + r_dead + r_collision, (B, M).
 
     Args:
-        mean_energy_frac: (B,) r_avg of (14a), mean of E/E_cap over all nodes.
+        mean_energy_frac: (B,) r_avg of (14a), mean of E/E_cap over all nodes (or, with
+            ``avg_mode="delta"``, its change over the slot).
         newly_dead: (B,) nodes that died in this slot.
         dead: (B,) nodes dead after this slot.
         colliding: (B, M) UAV within D_safe of another (14c).
