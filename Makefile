@@ -18,11 +18,12 @@ $(STAMP): pyproject.toml
 setup: $(STAMP)
 
 demo: $(STAMP)
-	$(VENV)/bin/mcec demo
+	$(VENV)/bin/mcec reproduce --preset smoke
 
 test: $(STAMP)
 	$(PY) -m ruff check src tests
 	$(PY) -m mypy
+	sh scripts/ensure_chromium.sh
 	$(PY) -m pytest -q -n 2 -m "not expensive"
 
 test-expensive: $(STAMP)

@@ -1,0 +1,51 @@
+# A stressed variant of the paper's scenario (docs/reproduce.md, 'The stressed preset'): supply
+# barely meets demand, so that methods separate. Differences from configs/paper.yaml, marked
+# "stressed": 120 nodes instead of 40 and a consumption of 0.1-0.3 J/s instead of 0.05-0.15 J/s.
+# Demand is then about 24 W (120 x 0.2 W) against 45 W of nominal charging capacity (3 UAVs x
+# 15 W), and the heuristics deliver 25-28 W once flight time is paid for: barely enough. The
+# paper's scenario has about 4 W of demand against the same 45 W. Numbers use YAML floats with a
+# dot (1.0e-3, not 1e-3).
+scenario:
+  area_size_m: 1000.0
+  num_nodes: 120            # stressed (paper: 40)
+  num_uavs: 3
+  episode_steps: 500
+  slot_s: 6.4
+  layout: fixed
+  layout_seed: 0
+nodes:
+  capacitor_j: 800.0
+  initial_energy_min_j: 100.0
+  initial_energy_max_j: 600.0
+  consumption_min_w: 0.1    # stressed (paper: 0.05)
+  consumption_max_w: 0.3    # stressed (paper: 0.15)
+  consumption_process: ou
+  consumption_reversion_s: 600.0
+  consumption_std_w: 0.02
+  revive_on_charge: false
+  data_rate_kbps: 2.0
+charging:
+  effective_power_w: 15.0
+  radius_m: 10.0
+  path_loss_exponent: 2.0
+  delta_m: 1.0
+  transmit_power_w: 100.0
+  hover_speed_fraction: 0.1
+uav:
+  max_speed_mps: 15.0
+  altitude_m: 10.0
+  altitude_mode: fixed
+  battery_j: 1.08e+6
+  safe_distance_m: 10.0
+  start_spacing_m: 20.0
+reward:
+  avg_weight: 1.0
+  death_penalty: 5.0
+  collision_penalty: 10.0
+  death_mode: event
+observation:
+  sensing_radius_m: 10.0
+  global_nodes: false
+  share_memory: false
+  see_teammates: false
+  node_frame: relative

@@ -1,0 +1,150 @@
+"""Where runs execute. A backend maps ``fn(run, run_dir) -> RunOutcome`` over tasks and yields
+the outcomes as the runs finish (in completion order).
+
+- :class:`LocalBackend` (the default): a process pool on this machine, one worker per core,
+  ``spawn`` start method (no forked torch or Numba state). Nothing to start or install.
+- :class:`RayBackend`: Ray tasks, on a local Ray started for the sweep or on a cluster
+  (``address``). Ray is an optional extra: ``pip install 'mcec[ray]'``. A task whose worker dies
+  is retried (``max_retries``); Python exceptions are not retried, since a run reports its own
+  failure as an outcome.
+- :class:`SerialBackend`: in this process, one run after the other (debugging, notebooks).
+
+Every worker writes its run folder itself, so with Ray on several machines the sweep folder must
+be on a file system all of them share, and every node needs mcec installed.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+from collections.abc import Callable, Iterator, Sequence
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
+from typing import Protocol
+
+from mcec.experiments.runner import RunOutcome, failed_outcome
+from mcec.experiments.spec import RunSpec
+
+Task = tuple[RunSpec, str]
+RunFn = Callable[[RunSpec, str], RunOutcome]
+
+
+class Backend(Protocol):
+    name: str
+
+    def run(self, fn: RunFn, tasks: Sequence[Task]) -> Iterator[RunOutcome]:
+        """Yield ``fn(*task)`` for every task, as each finishes."""
+        ...
+
+
+class SerialBackend:
+    """Runs in this process, in order."""
+
+    name = "serial"
+
+    def run(self, fn: RunFn, tasks: Sequence[Task]) -> Iterator[RunOutcome]:
+        for task in tasks:
+            yield fn(*task)
+
+
+class LocalBackend:
+    """A ``ProcessPoolExecutor`` with the ``spawn`` context.
+
+    Args:
+        max_workers: worker processes (default ``os.cpu_count()``).
+        max_retries: how many times a task is resubmitted after its worker process died (the
+            whole pool breaks then, so every task in flight is resubmitted to a fresh pool).
+    """
+
+    name = "local"
+
+    def __init__(self, max_workers: int | None = None, max_retries: int = 1) -> None:
+        self.max_workers = max_workers or os.cpu_count() or 1
+        self.max_retries = max_retries
+
+    def run(self, fn: RunFn, tasks: Sequence[Task]) -> Iterator[RunOutcome]:
+        todo = list(range(len(tasks)))
+        attempts = [0] * len(tasks)
+        ctx = multiprocessing.get_context("spawn")
+        while todo:
+            workers = min(self.max_workers, len(todo))
+            with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
+                futures: dict[Future[RunOutcome], int] = {
+                    pool.submit(fn, *tasks[i]): i for i in todo}
+                todo = []
+                pending = set(futures)
+                while pending:
+                    finished, pending = wait(pending, return_when=FIRST_COMPLETED)
+                    for fut in finished:
+                        i = futures[fut]
+                        try:
+                            yield fut.result()
+                        except BrokenProcessPool as exc:
+                            attempts[i] += 1
+                            if attempts[i] > self.max_retries:
+                                yield failed_outcome(tasks[i][0], f"worker process died: {exc}")
+                            else:
+                                todo.append(i)
+                        except Exception as exc:  # e.g. the task could not be pickled
+                            yield failed_outcome(tasks[i][0], f"{type(exc).__name__}: {exc}")
+
+
+class RayBackend:
+    """Ray tasks (one CPU each by default).
+
+    Args:
+        address: a running cluster (``auto``, ``HOST:PORT``, ``ray://HOST:10001``); None starts a
+            local Ray for the sweep, or uses the one this process already started.
+        max_retries: Ray retries of a task whose worker died (Ray's ``max_retries``).
+        num_cpus: CPUs reserved per run.
+    """
+
+    name = "ray"
+
+    def __init__(self, address: str | None = None, max_retries: int = 3,
+                 num_cpus: float = 1.0) -> None:
+        self.address, self.max_retries, self.num_cpus = address, max_retries, num_cpus
+
+    def run(self, fn: RunFn, tasks: Sequence[Task]) -> Iterator[RunOutcome]:
+        try:
+            import ray
+        except ModuleNotFoundError:
+            from mcec.config import ConfigError
+
+            raise ConfigError("--backend ray needs Ray: pip install 'mcec[ray]'") from None
+        started = not ray.is_initialized()
+        if started:
+            if self.address is None:
+                ray.init(include_dashboard=False)
+            else:
+                ray.init(address=self.address)
+        try:
+            remote = ray.remote(num_cpus=self.num_cpus, max_retries=self.max_retries)(fn)
+            refs = {remote.remote(*task): i for i, task in enumerate(tasks)}
+            pending = list(refs)
+            while pending:
+                ready, pending = ray.wait(pending, num_returns=1)
+                for ref in ready:
+                    try:
+                        yield ray.get(ref)
+                    except ray.exceptions.RayError as exc:  # worker died past its retries
+                        yield failed_outcome(tasks[refs[ref]][0], f"{type(exc).__name__}: {exc}")
+        finally:
+            if started:
+                ray.shutdown()
+
+
+def make_backend(name: str, address: str | None = None,
+                 workers: int | None = None) -> Backend:
+    """``local`` (default), ``ray`` or ``serial``, as ``mcec sweep --backend`` names them."""
+    from mcec.config import ConfigError
+
+    if address is not None and name != "ray":
+        raise ConfigError("--address is for --backend ray")
+    if name == "local":
+        return LocalBackend(workers)
+    if name == "ray":
+        return RayBackend(address)
+    if name == "serial":
+        return SerialBackend()
+    raise ConfigError(f"unknown backend {name!r}: local, ray or serial")

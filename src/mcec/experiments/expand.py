@@ -1,0 +1,170 @@
+"""From a sweep file to its runs: load, validate, take the grid product, resolve every config.
+
+Every run's configuration is validated here, on the driver, before anything starts: a typo in a
+sweep file is a :class:`~mcec.config.ConfigError` naming the file, the run and the dotted key,
+not a failed run an hour later.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from mcec.config import ConfigError, EnvConfig, apply_overrides, build, load_env_config
+from mcec.experiments.spec import EvalSpec, RunSpec, SweepSpec, learned_methods
+from mcec.experiments.yamlio import flatten, load_strict_yaml
+
+TRAIN_PREFIX = "train."
+CONTROLLER_PREFIX = "controller."
+_TRAIN_KEEP = frozenset({"env_overrides"})  # TrainConfig fields whose value is a mapping
+
+
+@dataclass(frozen=True)
+class SweepRun:
+    """A run and the grid points of the sweep it stands for (several when a grid key does not
+    concern its method, e.g. a ``train.*`` key and a heuristic)."""
+
+    run: RunSpec
+    points: tuple[dict[str, Any], ...] = field(default_factory=tuple)
+
+
+def load_sweep(path: str | Path) -> tuple[SweepSpec, Path]:
+    """A sweep file -> (validated spec, the folder relative presets are resolved from)."""
+    p = Path(path)
+    try:
+        spec = build(SweepSpec, load_strict_yaml(p))
+    except ConfigError as exc:
+        raise ConfigError(f"{p}: {exc}") from None
+    return spec, p.resolve().parent
+
+
+def resolve_preset_path(preset: str, base_dir: Path | None) -> str | Path:
+    """A preset name stays a name; a relative YAML path is taken relative to the sweep file."""
+    p = Path(preset)
+    if p.suffix in {".yaml", ".yml"} and not p.is_absolute() and base_dir is not None:
+        cand = base_dir / p
+        if cand.is_file():
+            return cand
+    return preset
+
+
+def _heuristic_names() -> set[str]:
+    from mcec.policies import registered
+
+    return set(registered())
+
+
+def check_methods(spec: SweepSpec) -> None:
+    learned, heuristics = set(learned_methods()), _heuristic_names()
+    known = sorted(learned | heuristics)
+    for m in spec.methods:
+        if m not in known:
+            import difflib
+
+            close = difflib.get_close_matches(m, known, n=1)
+            hint = f" (did you mean {close[0]!r}?)" if close else ""
+            raise ConfigError(f"methods: unknown method {m!r}{hint}; known: {known}")
+    for name in spec.controllers:
+        if name not in spec.methods or name in learned:
+            raise ConfigError(f"controllers.{name}: not a heuristic of this sweep's methods")
+    for key in spec.grid:
+        if key.startswith(CONTROLLER_PREFIX):
+            name = key[len(CONTROLLER_PREFIX):].partition(".")[0]
+            if name not in spec.methods or name in learned:
+                raise ConfigError(f"grid.{key}: {name!r} is not a heuristic of this sweep")
+    for key in ("algo", "seed"):
+        if key in spec.train:
+            raise ConfigError(f"train.{key}: set by the sweep's "
+                              f"{'methods' if key == 'algo' else 'seeds'}, not here")
+
+
+def grid_points(grid: Mapping[str, tuple[Any, ...]]) -> list[dict[str, Any]]:
+    """The Cartesian product of the grid, in file order ([{}] for no grid)."""
+    keys = list(grid)
+    return [dict(zip(keys, values, strict=True))
+            for values in itertools.product(*(grid[k] for k in keys))]
+
+
+def _split(point: Mapping[str, Any]) -> tuple[dict[str, Any], dict[str, Any], dict[str, Any]]:
+    """A grid point -> (env keys, train keys, controller.NAME.KEY keys) with prefixes removed."""
+    env, train, ctl = {}, {}, {}
+    for key, value in point.items():
+        if key.startswith(TRAIN_PREFIX):
+            train[key[len(TRAIN_PREFIX):]] = value
+        elif key.startswith(CONTROLLER_PREFIX):
+            ctl[key[len(CONTROLLER_PREFIX):]] = value
+        else:
+            env[key] = value
+    return env, train, ctl
+
+
+def _learned_runs(spec: SweepSpec, method: str, env_cfg: EnvConfig,
+                  train_point: Mapping[str, Any]) -> list[RunSpec]:
+    from mcec.algos.config import TrainConfig
+
+    base = apply_overrides({}, flatten(spec.train, _TRAIN_KEEP))
+    runs = []
+    for seed in spec.seeds:
+        data = apply_overrides(base, {**train_point, "algo": method, "seed": seed})
+        train_cfg = build(TrainConfig, data, prefix="train")
+        outside = [k for k in train_cfg.env_overrides if not k.startswith("observation.")]
+        if outside:
+            raise ConfigError(f"train.env_overrides: {outside} change the environment, not only "
+                              "what the agents observe; every method must be evaluated on the "
+                              "same environment: put them in env: (or train_env: for training)")
+        eval_env = load_env_config(env_cfg, train_cfg.env_overrides)
+        train_env = load_env_config(eval_env, flatten(spec.train_env))
+        runs.append(RunSpec(
+            method=method, seed=seed, env=eval_env.model_dump(mode="json"),
+            train=train_cfg.model_dump(mode="json"),
+            train_env=train_env.model_dump(mode="json"), eval=spec.eval))
+    return runs
+
+
+def _heuristic_run(spec: SweepSpec, method: str, env_cfg: EnvConfig,
+                   ctl_point: Mapping[str, Any], eval_spec: EvalSpec) -> RunSpec:
+    from mcec.evaluation.harness import policy_params
+    from mcec.policies import make_policy
+
+    params = dict(spec.controllers.get(method, {}))
+    prefix = f"{method}."
+    params.update({k[len(prefix):]: v for k, v in ctl_point.items() if k.startswith(prefix)})
+    try:
+        policy = make_policy(method, **params)
+    except ConfigError:
+        raise
+    except (TypeError, ValueError) as exc:
+        raise ConfigError(f"controllers.{method}: {exc}") from None
+    resolved = {**policy_params(policy), **params}
+    return RunSpec(method=method, seed=None, env=env_cfg.model_dump(mode="json"),
+                   controller=resolved, eval=eval_spec)
+
+
+def expand(spec: SweepSpec, base_dir: Path | None = None) -> list[SweepRun]:
+    """Every run of the sweep, each once (in the order grid point, method, seed), with the grid
+    points it stands for."""
+    check_methods(spec)
+    learned = set(learned_methods())
+    preset = resolve_preset_path(spec.preset, base_dir)
+    common_env = flatten(spec.env)
+    by_id: dict[str, tuple[RunSpec, list[dict[str, Any]]]] = {}
+    for point in grid_points(spec.grid):
+        env_point, train_point, ctl_point = _split(point)
+        where = f"grid point {point}" if point else "the sweep"
+        try:
+            env_cfg = load_env_config(preset, {**common_env, **env_point})
+        except ConfigError as exc:
+            raise ConfigError(f"{where}: {exc}") from None
+        for method in spec.methods:
+            try:
+                runs = (_learned_runs(spec, method, env_cfg, train_point) if method in learned
+                        else [_heuristic_run(spec, method, env_cfg, ctl_point, spec.eval)])
+            except ConfigError as exc:
+                raise ConfigError(f"{where}, method {method}: {exc}") from None
+            for run in runs:
+                entry = by_id.setdefault(run.run_id, (run, []))
+                entry[1].append(point)
+    return [SweepRun(run, tuple(points)) for run, points in by_id.values()]

@@ -1,0 +1,229 @@
+"""Execute runs and sweeps.
+
+:func:`execute_run` is what a worker runs: train (learned methods, through
+:class:`mcec.algos.Trainer`), evaluate on the held-out seeds (:func:`mcec.evaluation.evaluate`),
+record the first episode, and write the ``done`` marker last. It never raises for the run's own
+failure: the traceback goes to ``error.txt`` and the outcome says ``failed``, so one bad run does
+not stop a sweep. :func:`run_sweep` expands a sweep, skips the runs whose folder is done, hands
+the rest to a backend (:mod:`mcec.experiments.backends`) and refreshes the results index.
+
+An interrupted learned run that left a checkpoint continues from it (the trainer's resume is
+exact); otherwise a run that did not finish starts again from the beginning.
+"""
+
+from __future__ import annotations
+
+import platform
+import shutil
+import time
+import traceback
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import yaml
+
+from mcec.experiments import runfolder as rf
+from mcec.experiments.expand import SweepRun, expand, load_sweep
+from mcec.experiments.spec import RunSpec, SweepSpec
+
+if TYPE_CHECKING:
+    from mcec.experiments.backends import Backend
+
+HEADLINE = ("episode_reward", "avg_residual_energy_j", "throughput_kbps", "survival_rate",
+            "dead_nodes")
+
+
+@dataclass(frozen=True)
+class RunOutcome:
+    """What became of one run. ``status``: done, skipped (already done), failed."""
+
+    run_id: str
+    method: str
+    seed: int | None
+    status: str
+    wall_s: float = 0.0
+    error: str | None = None
+    metrics: dict[str, float] = field(default_factory=dict)
+
+
+def failed_outcome(run: RunSpec, error: str) -> RunOutcome:
+    return RunOutcome(run.run_id, run.method, run.seed, "failed", error=error)
+
+
+RUN_PACKAGES = ("mcec", "numpy", "torch", "numba", "pandas", "scipy", "scikit-learn")
+
+
+def versions(packages: tuple[str, ...] = RUN_PACKAGES) -> dict[str, str]:
+    """Versions of Python, the platform and ``packages`` ("not installed" where missing)."""
+    from importlib import metadata
+
+    out = {"python": platform.python_version(), "platform": platform.platform()}
+    for pkg in packages:
+        try:
+            out[pkg] = metadata.version(pkg)
+        except metadata.PackageNotFoundError:
+            out[pkg] = "not installed"
+    return out
+
+
+def _prepare(run: RunSpec, run_dir: Path) -> None:
+    """Start (or restart) a run folder: keep a learned run's checkpoints, drop the rest."""
+    run_dir.mkdir(parents=True, exist_ok=True)
+    shutil.rmtree(run_dir / rf.EVAL_DIR, ignore_errors=True)
+    for name in (rf.ERROR, rf.TRAJECTORY):
+        (run_dir / name).unlink(missing_ok=True)
+    train_dir = run_dir / rf.TRAIN_DIR
+    if train_dir.exists() and not any((train_dir / "checkpoints").glob("ckpt-*.pt")):
+        shutil.rmtree(train_dir)
+    text = yaml.safe_dump(run.model_dump(mode="json"), sort_keys=False)
+    rf.atomic_write_text(run_dir / rf.RUN_YAML, text)
+
+
+def _train(run: RunSpec, train_dir: Path) -> float:
+    """Train (or continue training) a learned run; returns the training wall time in s."""
+    from mcec.algos import CheckpointError, TrainConfig, Trainer, bssn_factory
+    from mcec.config import EnvConfig
+
+    assert run.train is not None and run.train_env is not None
+    t0 = time.perf_counter()
+    env_cfg = EnvConfig.model_validate(run.train_env)
+    trainer = None
+    if any((train_dir / "checkpoints").glob("ckpt-*.pt")):
+        try:
+            trainer = Trainer.resume(train_dir)
+        except CheckpointError:
+            shutil.rmtree(train_dir)
+    if trainer is None:
+        trainer = Trainer(TrainConfig.model_validate(run.train), bssn_factory(env_cfg),
+                          train_dir, env_cfg)
+    trainer.train()
+    return time.perf_counter() - t0
+
+
+def _policy(run: RunSpec, run_dir: Path, env_cfg: Any) -> Any:
+    if run.kind == "learned":
+        from mcec.algos import load_policy
+
+        return load_policy(run_dir / rf.TRAIN_DIR, env_cfg)
+    from mcec.policies import make_policy
+
+    return make_policy(run.method, **(run.controller or {}))
+
+
+def execute_run(run: RunSpec, run_dir: str | Path) -> RunOutcome:
+    """Run ``run`` in ``run_dir`` unless it is done already (see the module doc)."""
+    path = Path(run_dir)
+    if rf.is_done(path):
+        return RunOutcome(run.run_id, run.method, run.seed, "skipped")
+    t0 = time.perf_counter()
+    try:
+        import mcec.sim.core  # noqa: F401  (loads Numba, if installed, before it is configured)
+        from mcec.algos.threads import configure_threads
+        from mcec.config import EnvConfig
+        from mcec.evaluation import eval_seeds, evaluate, write_run
+        from mcec.experiments.trajectory import record_trajectory, save_trajectory
+
+        threads = int(run.train["torch_threads"]) if run.train else 1
+        configure_threads(threads)
+        _prepare(run, path)
+        train_s = _train(run, path / rf.TRAIN_DIR) if run.kind == "learned" else 0.0
+        env_cfg = EnvConfig.model_validate(run.env)
+        seeds = eval_seeds(run.eval.seeds)
+        t1 = time.perf_counter()
+        res = evaluate(_policy(run, path, env_cfg), env_cfg, seeds, run.eval.episodes,
+                       run.eval.timeseries_episodes)
+        res.controller = run.method
+        res.episodes["controller"] = run.method
+        res.timeseries["controller"] = run.method
+        summary = write_run(path / rf.EVAL_DIR, [res], env_cfg, seeds, run.eval.episodes,
+                            settings={"run_id": run.run_id, "method": run.method,
+                                      "seed": run.seed})
+        eval_s = time.perf_counter() - t1
+        if run.eval.trajectory:
+            traj = record_trajectory(_policy(run, path, env_cfg), env_cfg, seeds[0])
+            save_trajectory(path / rf.TRAJECTORY, traj)
+        means = summary.set_index("metric")["mean"]
+        metrics = {k: float(means[k]) for k in HEADLINE if k in means}
+        wall = time.perf_counter() - t0
+        rf.write_done(path, {"run_id": run.run_id, "method": run.method, "seed": run.seed,
+                             "wall_s": round(wall, 3), "train_s": round(train_s, 3),
+                             "eval_s": round(eval_s, 3), "metrics": metrics,
+                             "finished": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
+                             "versions": versions()})
+        return RunOutcome(run.run_id, run.method, run.seed, "done", wall, metrics=metrics)
+    except Exception as exc:  # a failed run is reported, never fatal to the sweep
+        path.mkdir(parents=True, exist_ok=True)
+        (path / rf.ERROR).write_text(traceback.format_exc())
+        return RunOutcome(run.run_id, run.method, run.seed, "failed",
+                          time.perf_counter() - t0, error=f"{type(exc).__name__}: {exc}")
+
+
+@dataclass
+class SweepResult:
+    """The outcome of :func:`run_sweep`: one entry per run of the sweep."""
+
+    spec: SweepSpec
+    out: Path
+    outcomes: list[RunOutcome]
+
+    def count(self, status: str) -> int:
+        return sum(o.status == status for o in self.outcomes)
+
+    @property
+    def failed(self) -> list[RunOutcome]:
+        return [o for o in self.outcomes if o.status == "failed"]
+
+
+def write_manifest(spec: SweepSpec, runs: Sequence[SweepRun], out: Path) -> Path:
+    """``out/sweeps/NAME.yaml``: the spec and, per run, the grid points it stands for."""
+    manifest = {"name": spec.name, "grid": list(spec.grid),
+                "runs": [{"run_id": r.run.run_id, "method": r.run.method, "seed": r.run.seed,
+                          "points": list(r.points)} for r in runs],
+                "spec": spec.model_dump(mode="json")}
+    path = out / rf.SWEEPS_DIR / f"{spec.name}.yaml"
+    rf.atomic_write_text(path, yaml.safe_dump(manifest, sort_keys=False))
+    return path
+
+
+def run_sweep(spec: SweepSpec | str | Path, out: str | Path, backend: Backend | None = None,
+              on_outcome: Callable[[RunOutcome, int, int], None] | None = None,
+              base_dir: Path | None = None) -> SweepResult:
+    """Run every run of a sweep (a spec or a sweep file) that is not done yet in ``out``.
+
+    Args:
+        spec: a :class:`SweepSpec`, or the path of a sweep file.
+        out: the sweep folder (layout in :mod:`mcec.experiments.runfolder`).
+        backend: where runs execute (default :class:`~mcec.experiments.backends.LocalBackend`).
+        on_outcome: called as ``on_outcome(outcome, k, total)`` when each run ends.
+        base_dir: where relative preset paths of ``spec`` are resolved (a file's own folder).
+    """
+    from mcec.experiments.backends import LocalBackend
+    from mcec.experiments.results import load_results
+
+    if not isinstance(spec, SweepSpec):
+        spec, base_dir = load_sweep(spec)
+    out = Path(out).resolve()
+    runs = expand(spec, base_dir)
+    write_manifest(spec, runs, out)
+    outcomes: list[RunOutcome] = []
+    todo: list[RunSpec] = []
+    for r in runs:
+        if rf.is_done(out / rf.RUNS_DIR / r.run.run_id):
+            outcomes.append(RunOutcome(r.run.run_id, r.run.method, r.run.seed, "skipped"))
+        else:
+            todo.append(r.run)
+    total = len(runs)
+    for k, o in enumerate(outcomes, 1):
+        if on_outcome:
+            on_outcome(o, k, total)
+    todo.sort(key=lambda r: -r.cost)  # longest first: better packing on the workers
+    tasks = [(r, str(out / rf.RUNS_DIR / r.run_id)) for r in todo]
+    if tasks:
+        for o in (backend or LocalBackend()).run(execute_run, tasks):
+            outcomes.append(o)
+            if on_outcome:
+                on_outcome(o, len(outcomes), total)
+    load_results(out).to_csv(out / rf.RESULTS_CSV, index=False)
+    return SweepResult(spec, out, outcomes)

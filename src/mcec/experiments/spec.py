@@ -1,0 +1,153 @@
+"""Sweep files and runs: frozen, validated models.
+
+A *run* is one (method, resolved configuration, seed); its identity is a hash of exactly that, so
+the same run always gets the same folder and a changed configuration a new one. A *sweep* is a
+YAML file that expands into runs: the Cartesian product of its ``grid`` (dotted config keys), its
+``methods`` and its training ``seeds``. See ``docs/reproduce.md`` for the file format.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, field_validator
+
+Kind = Literal["learned", "heuristic"]
+
+
+class _Frozen(BaseModel):
+    model_config = ConfigDict(
+        frozen=True, extra="forbid", allow_inf_nan=False, validate_default=True
+    )
+
+
+def learned_methods() -> tuple[str, ...]:
+    """The trainer's algorithms (``TrainConfig.algo``): maddpg, iddpg, matd3."""
+    from typing import get_args
+
+    from mcec.algos.config import Algo
+
+    return tuple(get_args(Algo))
+
+
+def method_kind(method: str) -> Kind:
+    return "learned" if method in learned_methods() else "heuristic"
+
+
+class EvalSpec(_Frozen):
+    """How every method of a sweep is evaluated: on the same held-out seeds
+    (:func:`mcec.evaluation.eval_seeds`: 1_000_000, 1_000_001, ...)."""
+
+    seeds: int = Field(10, ge=1, le=100_000, description="Held-out evaluation seeds.")
+    episodes: int = Field(1, ge=1, description="Consecutive episodes per evaluation seed.")
+    timeseries_episodes: int = Field(
+        1, ge=0, description="First episodes of each seed recorded slot by slot (Figs. 4-6)."
+    )
+    trajectory: bool = Field(
+        True, description="Record UAV positions and node energies of the first held-out episode "
+        "(Fig. 3 and the animation)."
+    )
+
+
+class SweepSpec(_Frozen):
+    """A sweep file (YAML). Every section is optional except ``name`` and ``methods``."""
+
+    name: str = Field(pattern=r"^[A-Za-z0-9][A-Za-z0-9_.-]*$",
+                      description="Names the sweep's manifest (sweeps/NAME.yaml).")
+    description: str = ""
+    preset: str = Field("paper", description="Env preset (name in configs/ or YAML path, "
+                        "relative to the sweep file).")
+    env: dict[str, Any] = Field(default_factory=dict,
+                                description="Env overrides for every run (nested or dotted).")
+    train: dict[str, Any] = Field(
+        default_factory=dict, description="TrainConfig fields for the learned methods; algo and "
+        "seed come from methods and seeds.")
+    train_env: dict[str, Any] = Field(
+        default_factory=dict, description="Env overrides applied only while training (e.g. "
+        "shorter episodes); evaluation uses the run's env.")
+    controllers: dict[str, dict[str, Any]] = Field(
+        default_factory=dict, description="Heuristic name -> its parameters.")
+    eval: EvalSpec = EvalSpec()
+    methods: tuple[str, ...] = Field(min_length=1)
+    seeds: tuple[int, ...] = Field((0,), min_length=1, description="Training seeds of the "
+                                   "learned methods (heuristics have none and run once).")
+    grid: dict[str, tuple[Any, ...]] = Field(
+        default_factory=dict, description="Dotted key -> values: an env key (scenario.num_nodes), "
+        "train.KEY, or controller.NAME.KEY.")
+
+    @field_validator("methods", "seeds")
+    @classmethod
+    def _unique(cls, v: tuple[Any, ...]) -> tuple[Any, ...]:
+        if len(set(v)) != len(v):
+            raise ValueError(f"repeated entries in {list(v)}")
+        return v
+
+    @field_validator("seeds")
+    @classmethod
+    def _train_seeds(cls, v: tuple[int, ...]) -> tuple[int, ...]:
+        from mcec.evaluation import TRAIN_SEED_LIMIT
+
+        bad = [s for s in v if not 0 <= s < TRAIN_SEED_LIMIT]
+        if bad:
+            raise ValueError(f"training seeds must lie in [0, {TRAIN_SEED_LIMIT}); "
+                             f"seeds from {TRAIN_SEED_LIMIT} on are held out, got {bad}")
+        return v
+
+    @field_validator("grid")
+    @classmethod
+    def _grid(cls, v: dict[str, tuple[Any, ...]]) -> dict[str, tuple[Any, ...]]:
+        for key, values in v.items():
+            if not values:
+                raise ValueError(f"grid.{key}: needs at least one value")
+            if len({json.dumps(x, sort_keys=True) for x in values}) != len(values):
+                raise ValueError(f"grid.{key}: repeated values in {list(values)}")
+            head, _, rest = key.partition(".")
+            if not rest:
+                raise ValueError(f"grid.{key}: not a dotted key (section.field, train.field "
+                                 "or controller.NAME.field)")
+            if head == "controller" and "." not in rest:
+                raise ValueError(f"grid.{key}: write controller.NAME.{rest}")
+        return v
+
+
+class RunSpec(_Frozen):
+    """One run, fully resolved: every config is the validated model's JSON dump, so the spec
+    pickles to any worker and hashes to a stable identity."""
+
+    method: str
+    seed: int | None = Field(description="Training seed; None for a heuristic.")
+    env: dict[str, Any] = Field(description="EnvConfig of the evaluation (and of training when "
+                                "train_env is None).")
+    train: dict[str, Any] | None = Field(None, description="TrainConfig (learned methods).")
+    train_env: dict[str, Any] | None = Field(None, description="EnvConfig while training.")
+    controller: dict[str, Any] | None = Field(None, description="Heuristic parameters.")
+    eval: EvalSpec = EvalSpec()
+
+    @property
+    def kind(self) -> Kind:
+        return "learned" if self.train is not None else "heuristic"
+
+    @property
+    def digest(self) -> str:
+        """First 12 hex digits of the SHA-256 of the canonical JSON of this spec."""
+        text = json.dumps(self.model_dump(mode="json"), sort_keys=True, separators=(",", ":"))
+        return hashlib.sha256(text.encode()).hexdigest()[:12]
+
+    @property
+    def run_id(self) -> str:
+        """Folder name: ``METHOD-sSEED-DIGEST`` (learned) or ``METHOD-DIGEST`` (heuristic)."""
+        seed = "" if self.seed is None else f"-s{self.seed}"
+        return f"{self.method}{seed}-{self.digest}"
+
+    @property
+    def cost(self) -> int:
+        """Rough relative cost, for scheduling the longest runs first: training slots, or the
+        evaluation slots of a heuristic."""
+        steps = int(self.env["scenario"]["episode_steps"])
+        evals = self.eval.seeds * self.eval.episodes * steps
+        if self.train is None:
+            return evals
+        train_env = self.train_env or self.env
+        return int(self.train["episodes"]) * int(train_env["scenario"]["episode_steps"]) + evals

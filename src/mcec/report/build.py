@@ -1,0 +1,228 @@
+"""``build_report(folder)``: every figure and table of a run or sweep folder, from its files
+alone, gathered in ``report.md`` and a self-contained ``report.html``.
+
+Outputs (in ``folder/report`` by default): fig2..fig6 (PNG and PDF), fig6-training, fig3,
+animation.gif, scaling-*.png/pdf for grid sweeps, table2.csv (long: ours and the paper's),
+metrics.csv (complementary metrics), results.csv (the index), report.md, report.html.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+import yaml
+
+from mcec.config import ConfigError
+from mcec.experiments.results import load_results
+from mcec.report import style
+from mcec.report.data import Group, grid_manifests, paper_groups
+from mcec.report.document import Block, Code, Heading, Image, Para, Table, to_markdown
+from mcec.report.figures import (
+    FigureFile,
+    fig2_learning,
+    fig4_energy,
+    fig5_throughput,
+    fig6_nodes,
+    fig6_training,
+)
+from mcec.report.html import to_html
+from mcec.report.scaling import scaling_figure
+from mcec.report.tables import (
+    EXTRA_METRICS,
+    TABLE2_METRICS,
+    UNITS_NOTE,
+    display,
+    num,
+    stats_frame,
+    table2_frame,
+    training_frame,
+)
+from mcec.report.trajectories import animation, fig3_trajectories
+
+STATS_NOTE = ("Cells: mean ± sample std. n counts the units of variation: training seeds for a "
+              "learned method (each first averaged over its held-out episodes), held-out "
+              "episodes for a heuristic (no training seed). Every method ran on the same "
+              "held-out evaluation seeds (1,000,000 + k), never trained on. table2.csv adds the "
+              "95% t-intervals.")
+PAPER_NOTE = ("The paper's values are copied from its Table 2 (mean ± the value it prints); "
+              "methods it does not report have '-'.")
+
+
+def software_versions() -> dict[str, str]:
+    from mcec.experiments.runner import RUN_PACKAGES, versions
+
+    return versions((*RUN_PACKAGES, "matplotlib", "pydantic", "gymnasium", "pettingzoo",
+                     "imageio", "ray"))
+
+
+def env_differences(env: dict[str, Any]) -> list[str]:
+    """Dotted keys where ``env`` (an EnvConfig dump) differs from the paper preset."""
+    from mcec.config import load_env_config
+
+    paper = load_env_config("paper").model_dump(mode="json")
+    return [f"{sec}.{k} = {v} (paper preset: {paper[sec][k]})"
+            for sec, fields in env.items() for k, v in fields.items()
+            if paper.get(sec, {}).get(k) != v]
+
+
+def _img(f: FigureFile | None) -> list[Block]:
+    return [] if f is None else [Image(f.key, f.title, f.caption, f.png, f.pdf)]
+
+
+def _group_blocks(group: Group, out: Path, prefix: str, frames: int) -> list[Block]:
+    done = group.done
+    methods = style.ordered(done["method"].unique())
+    learned = done[done["kind"] == "learned"]
+    first = group.run_yaml(str(done["run_id"].iloc[0]))
+    ev = first.get("eval", {})
+    blocks: list[Block] = [
+        Para(f"Methods: {', '.join(style.label(m) for m in methods)}. Training seeds of the "
+             f"learned methods: {sorted(int(s) for s in learned['seed'].unique()) or 'none'}. "
+             f"Held-out evaluation: {ev.get('seeds')} seeds x {ev.get('episodes')} episode(s) "
+             f"of {first['env']['scenario']['episode_steps']} slots of "
+             f"{first['env']['scenario']['slot_s']} s."),
+    ]
+    diffs = env_differences(first["env"])
+    blocks.append(Para("Environment: the paper preset (Table 1)." if not diffs else
+                       "Environment: the paper preset except " + "; ".join(diffs) + "."))
+    t2 = table2_frame(group)
+    if not t2.empty:
+        t2.to_csv(out / f"{prefix}table2.csv", index=False)
+        blocks.append(Table("Table 2: quantitative comparison (ours, and the paper's)",
+                            display(t2, TABLE2_METRICS, paper=True),
+                            f"{STATS_NOTE} {PAPER_NOTE} {UNITS_NOTE}"))
+    blocks += _img(fig2_learning(group, out, prefix))
+    blocks += _img(fig3_trajectories(group, out, prefix))
+    blocks += _img(fig4_energy(group, out, prefix))
+    blocks += _img(fig5_throughput(group, out, prefix))
+    blocks += _img(fig6_nodes(group, out, prefix))
+    blocks += _img(fig6_training(group, out, prefix))
+    anim = animation(group, out, prefix, max_frames=frames) if frames > 0 else None
+    if anim is not None:
+        blocks.append(Image("animation", "Animation of one evaluated episode", anim[1], anim[0]))
+    extra = stats_frame(group, EXTRA_METRICS)
+    if not extra.empty:
+        extra.to_csv(out / f"{prefix}metrics.csv", index=False)
+        blocks.append(Table("Complementary metrics", display(extra, EXTRA_METRICS, paper=False),
+                            "Same statistics as Table 2. Dead nodes at the episode's end; min "
+                            "energy over nodes and slots; collisions summed over the episode."))
+    tr = training_frame(group)
+    if not tr.empty:
+        blocks.append(Table("Training runs", tr))
+    return blocks
+
+
+def _scaling_blocks(root: Path, index: pd.DataFrame, out: Path) -> list[Block]:
+    blocks: list[Block] = []
+    for man in grid_manifests(root):
+        key = str(man["_key"])
+        blocks.append(Heading(f"Scaling: sweep {key}"))
+        for axis in man["grid"]:
+            fig, st = scaling_figure(man, index, axis, out)
+            blocks += _img(fig)
+            if st.empty:
+                continue
+            slug = key.replace("/", "_")
+            st.to_csv(out / f"scaling-{slug}-{axis.replace('.', '_')}.csv", index=False)
+            rows = []
+            for (m, x), g in st.groupby(["method", axis], sort=False):
+                r = g.set_index("metric")
+                rows.append({"Method": style.label(str(m)), axis: x,
+                             "n": int(r["n"].iloc[0]),
+                             "Survival (%)": f"{num(100 * r.loc['survival_rate', 'mean'])} ± "
+                                             f"{num(100 * r.loc['survival_rate', 'std'])}",
+                             "Avg residual energy (J)":
+                                 f"{num(r.loc['avg_residual_energy_j', 'mean'])} ± "
+                                 f"{num(r.loc['avg_residual_energy_j', 'std'])}"})
+            blocks.append(Table(f"{key}: against {axis}", pd.DataFrame(rows)))
+    return blocks
+
+
+def _status_blocks(index: pd.DataFrame) -> list[Block]:
+    bad = index[index["status"] != "done"].drop_duplicates("run_id")
+    if bad.empty:
+        return []
+    frame = bad[["run_id", "status", "error"]].fillna("")
+    return [Heading("Runs that did not complete"),
+            Table("Failed or incomplete runs (not in the figures)", frame,
+                  "A failed run's traceback is in its error.txt; run the sweep again to redo it.")]
+
+
+def _config_blocks(root: Path, groups: list[Group], index: pd.DataFrame) -> list[Block]:
+    from mcec.experiments.results import load_manifests
+
+    blocks: list[Block] = [Heading("Configuration")]
+    for man in load_manifests(root):
+        blocks.append(Code(f"Sweep {man['_key']} (as loaded)",
+                           yaml.safe_dump(man["spec"], sort_keys=False)))
+    for g in groups:
+        first = g.run_yaml(str(g.done["run_id"].iloc[0]))
+        blocks.append(Code(f"{g.name}: resolved environment", yaml.safe_dump(first["env"],
+                                                                             sort_keys=False)))
+        lr = g.done[g.done["kind"] == "learned"]
+        if len(lr):
+            tcfg = g.run_yaml(str(lr["run_id"].iloc[0]))
+            blocks.append(Code(f"{g.name}: training configuration of {lr['run_id'].iloc[0]} "
+                               "(the others differ in algo and seed)",
+                               yaml.safe_dump(tcfg["train"], sort_keys=False)))
+    return blocks
+
+
+def _version_blocks(index: pd.DataFrame) -> list[Block]:
+    from mcec.experiments import runfolder as rf
+
+    used: dict[str, set[str]] = {}
+    for p in index.drop_duplicates("run_id")["path"]:
+        for k, v in rf.read_done(Path(str(p))).get("versions", {}).items():
+            used.setdefault(k, set()).add(str(v))
+    here = software_versions()
+    keys = list(dict.fromkeys([*used, *here]))
+    frame = pd.DataFrame([{"software": k, "runs used": ", ".join(sorted(used.get(k, {"-"}))),
+                           "report built with": here.get(k, "-")} for k in keys])
+    return [Heading("Software versions"), Table("Versions", frame)]
+
+
+def build_report(folder: str | Path, out: str | Path | None = None, *,
+                 animation_frames: int = 60, title: str | None = None,
+                 log: Callable[[str], None] | None = None) -> Path:
+    """Build the report of a run or sweep folder from its files; returns ``report.html``.
+
+    Args:
+        folder: a sweep folder (``runs/``, ``sweeps/``), a folder of run folders, or one run.
+        out: the report folder (default ``folder/report``); its files are overwritten.
+        animation_frames: frames of the GIF (0: no animation).
+    """
+    root = Path(folder)
+    index = load_results(root)
+    if index.empty:
+        raise ConfigError(f"{root}: no run folders (run.yaml) found")
+    outdir = Path(out) if out is not None else root / "report"
+    outdir.mkdir(parents=True, exist_ok=True)
+    index.to_csv(outdir / "results.csv", index=False)
+    say = log or (lambda _msg: None)
+    groups = [g for g in paper_groups(root, index) if not g.done.empty]
+    counts = index.drop_duplicates("run_id")["status"].value_counts().to_dict()
+    blocks: list[Block] = [Para(
+        f"Built by mcec report from the run folders under {root.resolve()} on "
+        f"{time.strftime('%Y-%m-%d %H:%M')}: " + ", ".join(f"{v} {k}" for k, v in
+                                                           sorted(counts.items())) +
+        " runs. Every number and figure below is read from those folders' files.")]
+    for g in groups:
+        say(f"group {g.name}: {len(g.done)} runs")
+        prefix = f"{g.slug}-" if len(groups) > 1 else ""
+        heading = ("The paper's evaluation (section 5.2)" if len(groups) == 1
+                   else f"Evaluation: {g.name}")
+        blocks += [Heading(heading), *_group_blocks(g, outdir, prefix, animation_frames)]
+    blocks += _scaling_blocks(root, index, outdir)
+    blocks += _status_blocks(index)
+    blocks += _config_blocks(root, groups, index)
+    blocks += _version_blocks(index)
+    name = title or f"MCEC-MADDPG reproduction: {root.resolve().name}"
+    (outdir / "report.md").write_text(to_markdown(name, blocks, outdir))
+    html_path = outdir / "report.html"
+    html_path.write_text(to_html(name, blocks))
+    return html_path

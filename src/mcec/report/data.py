@@ -1,0 +1,123 @@
+"""What a report draws, loaded from run folders only (no simulation, no training).
+
+A *group* is a set of runs compared with each other on one scenario: the runs of one sweep
+without a grid (``mcec reproduce`` writes one), or, for a folder without sweep manifests (a
+single run folder, or a folder of run folders), all of them. Sweeps with a grid get the scaling
+figures instead (:mod:`mcec.report.scaling`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+
+from mcec.experiments import runfolder as rf
+from mcec.experiments.results import load_frames, load_manifests
+
+
+@dataclass
+class Group:
+    """The runs of one comparison and their files, as DataFrames."""
+
+    name: str
+    index: pd.DataFrame  # rows of mcec.experiments.load_results
+    manifest: dict[str, Any] | None = None
+    episodes: pd.DataFrame = field(default_factory=pd.DataFrame)
+    timeseries: pd.DataFrame = field(default_factory=pd.DataFrame)
+
+    @property
+    def done(self) -> pd.DataFrame:
+        return self.index[self.index["status"] == "done"].drop_duplicates("run_id")
+
+    def load(self) -> Group:
+        self.episodes = load_frames(self.index, "episodes.csv")
+        self.timeseries = load_frames(self.index, "timeseries.csv")
+        return self
+
+    def learned_runs(self) -> pd.DataFrame:
+        d = self.done
+        return d[(d["kind"] == "learned")
+                 & d["path"].map(lambda p: (Path(p) / rf.TRAIN_DIR / "metrics.csv").is_file())]
+
+    def run_yaml(self, run_id: str) -> dict[str, Any]:
+        path = self.index.loc[self.index["run_id"] == run_id, "path"].iloc[0]
+        return yaml_load(Path(str(path)) / rf.RUN_YAML)
+
+    @property
+    def slug(self) -> str:
+        """The group's name as a file-name prefix."""
+        return self.name.replace("/", "_")
+
+
+def yaml_load(path: Path) -> dict[str, Any]:
+    import yaml
+
+    data = yaml.safe_load(path.read_text())
+    return data if isinstance(data, dict) else {}
+
+
+def paper_groups(root: Path, index: pd.DataFrame) -> list[Group]:
+    """The groups of a folder (see the module doc), in manifest order."""
+    manifests = load_manifests(root)
+    if not manifests:
+        return [Group("runs", index).load()] if len(index) else []
+    out = []
+    for man in manifests:
+        if man.get("grid"):
+            continue
+        sub = index[index["sweep"] == man["_key"]]
+        if len(sub):
+            out.append(Group(str(man["_key"]), sub, man).load())
+    return out
+
+
+def grid_manifests(root: Path) -> list[dict[str, Any]]:
+    return [m for m in load_manifests(root) if m.get("grid")]
+
+
+def learning_curves(group: Group, window: int | None = None) -> tuple[pd.DataFrame, int]:
+    """Per-episode training metrics of the group's learned runs, smoothed by a trailing mean
+    over ``window`` episodes (default: a tenth of the run, 1 to 50); returns (frame, window)."""
+    from mcec.algos.curves import learning_curves as curves
+
+    runs = group.learned_runs()
+    if runs.empty:
+        return pd.DataFrame(), 0
+    dirs = [Path(p) / rf.TRAIN_DIR for p in runs["path"]]
+    if window is None:
+        longest = max(len(pd.read_csv(d / "metrics.csv")) for d in dirs)
+        window = max(1, min(50, longest // 10))
+    df = curves(dirs, window)
+    df["method"] = df["algo"]
+    return df, window
+
+
+def eval_curves(group: Group) -> pd.DataFrame:
+    """The trainer's periodic held-out evaluations (``train/eval.csv``), tagged with method and
+    seed."""
+    frames = []
+    for row in group.learned_runs().itertuples():
+        path = Path(str(row.path)) / rf.TRAIN_DIR / "eval.csv"
+        if path.is_file():
+            df = pd.read_csv(path).drop_duplicates("episode", keep="last")
+            df["method"], df["seed"] = row.method, row.seed
+            frames.append(df)
+    return pd.concat(frames, ignore_index=True) if frames else pd.DataFrame()
+
+
+def trajectory_run(group: Group, prefer: tuple[str, ...] = ("maddpg", "matd3", "iddpg")
+                   ) -> pd.Series | None:
+    """The run whose recorded episode Fig. 3 and the animation show: MADDPG's lowest training
+    seed, else another learned method, else the first run with a trajectory."""
+    d = group.done
+    d = d[d["path"].map(lambda p: (Path(p) / rf.TRAJECTORY).is_file())]
+    if d.empty:
+        return None
+    for m in prefer:
+        sub = d[d["method"] == m]
+        if len(sub):
+            return sub.sort_values("seed").iloc[0]
+    return d.iloc[0]

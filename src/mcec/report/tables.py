@@ -1,0 +1,129 @@
+"""Table 2 (ours next to the paper's published values), the complementary metrics, and the
+training budgets; each as a long CSV-ready frame and as a display frame of strings."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import pandas as pd
+
+from mcec.experiments import runfolder as rf
+from mcec.report import style
+from mcec.report.data import Group
+from mcec.report.stats import describe, units
+
+TABLE2_METRICS = (
+    ("episode_reward", "Cumulative reward", 1.0),
+    ("avg_residual_energy_j", "Avg residual energy (J)", 1.0),
+    ("throughput_kbps", "Throughput (kbps)", 1.0),
+    ("survival_rate", "Survival rate (%)", 100.0),
+)
+"""(episode metric, column label, display scale), in the paper's column order."""
+
+EXTRA_METRICS = (
+    ("dead_nodes", "Dead nodes", 1.0),
+    ("min_residual_energy_j", "Min energy (J)", 1.0),
+    ("final_avg_residual_energy_j", "Final avg energy (J)", 1.0),
+    ("collisions", "Collisions", 1.0),
+    ("jain_fairness", "Fairness (Jain)", 1.0),
+    ("energy_delivered_j", "Energy delivered (kJ)", 1e-3),
+    ("uav_energy_spent_j", "UAV energy spent (kJ)", 1e-3),
+    ("charging_efficiency", "Charging efficiency", 1.0),
+)
+
+PAPER_TABLE2: dict[str, dict[str, tuple[float, float]]] = {
+    "maddpg": {"episode_reward": (90, 7.021), "avg_residual_energy_j": (3875, 575.342),
+               "throughput_kbps": (732, 12.846), "survival_rate": (87.5, 1.849)},
+    "iddpg": {"episode_reward": (-39, 70.531), "avg_residual_energy_j": (3750, 600.092),
+              "throughput_kbps": (652, 12.506), "survival_rate": (79.5, 1.543)},
+    "partition-greedy": {"episode_reward": (88, 9.223), "avg_residual_energy_j": (1300, 1000.245),
+                         "throughput_kbps": (530, 10.443), "survival_rate": (69, 1.007)},
+    "two-layer": {"episode_reward": (77, 15.662), "avg_residual_energy_j": (1400, 1000.553),
+                  "throughput_kbps": (495, 10.247), "survival_rate": (64.5, 1.763)},
+    "kmeans": {"episode_reward": (-114, 136.457), "avg_residual_energy_j": (1350, 1150.432),
+               "throughput_kbps": (460, 10.398), "survival_rate": (61, 1.946)},
+}
+"""The paper's Table 2: (mean, ±) per method and metric, as printed (survival in %)."""
+
+UNITS_NOTE = (
+    "Units differ from the paper's. Its 'average remaining energy' (1300-3875 J) exceeds the "
+    "800 J capacitor of its own Table 1, so it cannot be a per-node average in joules, and its "
+    "throughput values (460-732, no unit given) do not match the ~75 kbps of its Fig. 5. Ours: "
+    "average residual energy is the time average over the episode of the mean node energy in J "
+    "(eq. 2, at most 800 J); throughput is nodes.data_rate_kbps (2 kbps) per living node, "
+    "time-averaged (at most 2N kbps); cumulative reward is the sum over the episode's slots of "
+    "the team reward of eq. 14, whose scale depends on T and on penalties the paper does not "
+    "state. Compare orderings and survival rates, not the energy and throughput numbers.")
+
+
+def num(v: float) -> str:
+    if v is None or (isinstance(v, float) and math.isnan(v)):
+        return "-"
+    return f"{v:.4g}" if abs(v) < 1e5 else f"{v:.3e}"
+
+
+def stats_frame(group: Group, metrics: tuple[tuple[str, str, float], ...]) -> pd.DataFrame:
+    """Long frame: method, kind, metric, n, unit_of, mean, std, ci95_low, ci95_high (raw
+    units, survival as a fraction)."""
+    ep = group.episodes
+    if ep.empty:
+        return pd.DataFrame()
+    keys = [k for k, _, _ in metrics if k in ep]
+    return describe(units(ep, keys), keys)
+
+
+def table2_frame(group: Group) -> pd.DataFrame:
+    """Long Table 2: ours (scaled for display) with the paper's value beside each row."""
+    st = stats_frame(group, TABLE2_METRICS)
+    if st.empty:
+        return st
+    scale = {k: s for k, _, s in TABLE2_METRICS}
+    for c in ("mean", "std", "ci95_low", "ci95_high"):
+        st[c] = st[c] * st["metric"].map(scale)
+    st["paper_mean"] = [PAPER_TABLE2.get(m, {}).get(k, (math.nan, math.nan))[0]
+                        for m, k in zip(st["method"], st["metric"], strict=True)]
+    st["paper_std"] = [PAPER_TABLE2.get(m, {}).get(k, (math.nan, math.nan))[1]
+                       for m, k in zip(st["method"], st["metric"], strict=True)]
+    return st
+
+
+def _cell(mean: float, std: float) -> str:
+    return num(mean) if math.isnan(std) else f"{num(mean)} ± {num(std)}"
+
+
+def display(long: pd.DataFrame, metrics: tuple[tuple[str, str, float], ...],
+            paper: bool) -> pd.DataFrame:
+    """One row per method: n, then 'mean ± std' per metric (and the paper's value)."""
+    if long.empty:
+        return pd.DataFrame()
+    rows = []
+    for m in style.ordered(long["method"].unique()):
+        g = long[long["method"] == m].set_index("metric")
+        first = g.iloc[0]
+        row = {"Method": style.label(m), "n": f"{int(first['n'])} {first['unit_of']}"}
+        for key, lab, scale in metrics:
+            if key not in g.index:
+                continue
+            r = g.loc[key]
+            s = 1.0 if paper else scale  # table2_frame is already scaled
+            row[lab] = _cell(float(r["mean"]) * s, float(r["std"]) * s)
+            if paper:
+                pm, ps = float(r["paper_mean"]), float(r["paper_std"])
+                row[f"{lab}, paper"] = "-" if math.isnan(pm) else f"{num(pm)} ± {num(ps)}"
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def training_frame(group: Group) -> pd.DataFrame:
+    """One row per learned run: its budget and cost (``train/summary.json``)."""
+    rows = []
+    for r in group.learned_runs().sort_values(["method", "seed"]).itertuples():
+        p = Path(str(r.path)) / rf.TRAIN_DIR / "summary.json"
+        s = json.loads(p.read_text()) if p.is_file() else {}
+        rows.append({"Method": style.label(str(r.method)), "seed": int(r.seed),
+                     "episodes": s.get("episodes"), "env steps": s.get("env_steps"),
+                     "updates": s.get("updates"), "train wall (s)": s.get("wall_s"),
+                     "env steps/s": s.get("env_steps_per_s")})
+    return pd.DataFrame(rows)
