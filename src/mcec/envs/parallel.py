@@ -14,7 +14,7 @@ from pettingzoo import ParallelEnv
 
 from mcec.config import EnvConfig, load_env_config
 from mcec.envs.vector import ACTION_DIM
-from mcec.sim.core import BatchedCore
+from mcec.sim.core import INT_METRICS, SLOT_METRICS, BatchedCore
 
 TRAIL_SLOTS = 60
 
@@ -85,20 +85,24 @@ class BSSNParallelEnv(ParallelEnv):
         for j, agent in enumerate(self.agents):
             if agent not in actions:
                 raise ValueError(f"missing action for agent {agent}")
-            a = np.asarray(actions[agent], dtype=np.float64)
-            if a.shape != (ACTION_DIM,):
+            a = actions[agent]
+            if np.shape(a) != (ACTION_DIM,):
                 raise ValueError(f"action of agent {agent} must have shape ({ACTION_DIM},), "
-                                 f"got {a.shape}")
-            if not np.isfinite(a).all():
-                raise ValueError(f"action of agent {agent} is not finite: {a.tolist()}")
+                                 f"got {np.shape(a)}")
             arr[0, j] = a
-        unknown = set(actions) - set(self.agents)
-        if unknown:
+        if len(actions) != len(self.agents):
+            unknown = set(actions) - set(self.agents)
             raise ValueError(f"actions for unknown agents: {sorted(unknown)}")
+        if not np.isfinite(arr).all():
+            j = int(np.flatnonzero(~np.isfinite(arr[0]).all(axis=1))[0])
+            raise ValueError(f"action of agent {self.agents[j]} is not finite: "
+                             f"{arr[0, j].tolist()}")
         res = self._core.step(arr)
         obs, rew = res.obs[0], res.rewards[0]
         term, trunc = bool(res.terminated[0]), bool(res.truncated[0])
-        info = {k: v[0].item() for k, v in res.metrics.items()}
+        info: dict[str, Any] = dict(zip(SLOT_METRICS, res.metric_rows[0].tolist(), strict=True))
+        for k in INT_METRICS:
+            info[k] = int(info[k])
         self._charging = res.targets[0] >= 0
         pos = self._core.state.uav_pos[0]
         for j, tr in enumerate(self._trails):

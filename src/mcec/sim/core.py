@@ -64,7 +64,14 @@ EPISODE_METRICS = (
 """Keys of the episode summary emitted when an episode ends."""
 
 
-_INT_METRICS = ("dead_nodes", "collisions", "charging_uavs", "depleted_uavs")
+INT_METRICS = ("dead_nodes", "collisions", "charging_uavs", "depleted_uavs")
+_ACC_KEYS = ("reward", "energy", "throughput", "collisions", "delivered", "transmitted", "spent",
+             "fairness")
+"""Episode sums: the team reward, then these slot metrics (same order as _ACC_COLS)."""
+_ACC_COLS = np.array([SLOT_METRICS.index(k) for k in (
+    "avg_residual_energy_j", "throughput_kbps", "collisions", "energy_delivered_j",
+    "energy_transmitted_j", "uav_energy_spent_j", "jain_fairness")])
+_MIN_COL = SLOT_METRICS.index("min_residual_energy_j")
 
 
 @dataclass(frozen=True)
@@ -75,6 +82,7 @@ class StepResult:
     truncated: NDArray[np.bool_]  # (B,) the T-slot limit
     metrics: dict[str, NDArray[Any]]  # SLOT_METRICS, each (B,)
     targets: NDArray[np.int64]  # (B, M) node each UAV charged in the slot, -1 for none
+    metric_rows: NDArray[np.float64]  # (B, len(SLOT_METRICS)) the same metrics as one array
 
 
 Backend = Literal["auto", "numpy", "numba"]
@@ -134,7 +142,12 @@ class BatchedCore:
         self._cols = np.arange(self.m)[None, :]
         self._rngs = [np.random.default_rng() for _ in range(num_envs)]  # until seed() is called
         self._params, self._flags = self._kernel_params()
-        self._acc: dict[str, NDArray[np.float64]] = {}
+        self._acc_sum = np.zeros((num_envs, len(_ACC_KEYS)))
+        self._acc_min = np.full(num_envs, np.inf)
+        self._acc: dict[str, NDArray[np.float64]] = {
+            **{k: self._acc_sum[:, i] for i, k in enumerate(_ACC_KEYS)},
+            "min_energy": self._acc_min,
+        }
         self._reset_accumulators(np.ones(num_envs, dtype=bool))
 
     # ----------------------------------------------------------------------------- reset
@@ -190,10 +203,8 @@ class BatchedCore:
         self._reset_accumulators(mask)
 
     def _reset_accumulators(self, mask: NDArray[np.bool_]) -> None:
-        for k in ("reward", "energy", "throughput", "collisions", "delivered", "transmitted",
-                  "spent", "fairness"):
-            self._acc.setdefault(k, np.zeros(self.num_envs))[mask] = 0.0
-        self._acc.setdefault("min_energy", np.zeros(self.num_envs))[mask] = np.inf
+        self._acc_sum[mask] = 0.0
+        self._acc_min[mask] = np.inf
 
     def _kernel_params(self) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
         cfg = self.cfg
@@ -251,13 +262,13 @@ class BatchedCore:
             self._params, self._flags, obs, r, mt, targets,
         )
         metrics: dict[str, NDArray[Any]] = dict(zip(SLOT_METRICS, mt.T, strict=True))
-        for k in _INT_METRICS:
+        for k in INT_METRICS:
             metrics[k] = metrics[k].astype(np.int64)
-        self._accumulate(r, metrics)
+        self._accumulate(r, mt)
         alive_n = self.n - metrics["dead_nodes"]
         terminated = (alive_n == 0) & (not self.cfg.nodes.revive_on_charge)
         truncated = (s.t >= self.cfg.scenario.episode_steps) & ~terminated
-        return StepResult(obs, r, terminated, truncated, metrics, targets)
+        return StepResult(obs, r, terminated, truncated, metrics, targets, mt)
 
     def step_reference(self, actions: NDArray[np.float64]) -> StepResult:
         """Advance every environment by one slot of ``scenario.slot_s`` seconds.
@@ -346,11 +357,14 @@ class BatchedCore:
             "depleted_uavs": self.m - airborne.sum(axis=1),
             "jain_fairness": physics.jain_fairness(s.energy),
         }
-        self._accumulate(r, metrics)
+        rows: NDArray[np.float64] = np.stack(
+            [np.asarray(metrics[k], dtype=np.float64) for k in SLOT_METRICS], axis=1
+        ).astype(np.float64)
+        self._accumulate(r, rows)
         terminated = (alive_n == 0) & (not nc.revive_on_charge)
         truncated = (s.t >= sc.episode_steps) & ~terminated
         obs = observe(s, cfg, dx, dy)
-        return StepResult(obs, r, terminated, truncated, metrics, target)
+        return StepResult(obs, r, terminated, truncated, metrics, target, rows)
 
     def _next_rate(self) -> NDArray[np.float64]:
         nc, s = self.cfg.nodes, self.state
@@ -367,17 +381,11 @@ class BatchedCore:
         )
 
     # ----------------------------------------------------------------------------- metrics
-    def _accumulate(self, r: NDArray[np.float64], mt: dict[str, NDArray[Any]]) -> None:
-        a = self._acc
-        a["reward"] += r.sum(axis=1) * (1.0 / self.m)
-        a["energy"] += mt["avg_residual_energy_j"]
-        a["throughput"] += mt["throughput_kbps"]
-        a["collisions"] += mt["collisions"]
-        a["delivered"] += mt["energy_delivered_j"]
-        a["transmitted"] += mt["energy_transmitted_j"]
-        a["spent"] += mt["uav_energy_spent_j"]
-        a["fairness"] += mt["jain_fairness"]
-        np.minimum(a["min_energy"], mt["min_residual_energy_j"], out=a["min_energy"])
+    def _accumulate(self, r: NDArray[np.float64], rows: NDArray[np.float64]) -> None:
+        """Add one slot to the episode sums; ``rows`` (B, len(SLOT_METRICS)) are its metrics."""
+        self._acc_sum[:, 0] += r.sum(axis=1) * (1.0 / self.m)
+        self._acc_sum[:, 1:] += rows[:, _ACC_COLS]
+        np.minimum(self._acc_min, rows[:, _MIN_COL], out=self._acc_min)
 
     def episode_summary(self, metrics: dict[str, NDArray[Any]]) -> dict[str, NDArray[np.float64]]:
         """Episode metrics so far, (B,) each (see :data:`EPISODE_METRICS`).

@@ -303,8 +303,8 @@ def step_kernel(*args: Any) -> None:
     import numba
 
     b = args[1].shape[0]
-    threads = numba.get_num_threads()
-    if b >= PARALLEL_MIN_ENVS and threads > 1:
+    threads = numba.get_num_threads() if b >= PARALLEL_MIN_ENVS else 1  # ~4 us: skip when small
+    if threads > 1:
         step_parallel(*args, threads)
     else:
         step_serial(*args, 1)
