@@ -357,14 +357,14 @@ class BatchedCore:
             "depleted_uavs": self.m - airborne.sum(axis=1),
             "jain_fairness": physics.jain_fairness(s.energy),
         }
-        rows: NDArray[np.float64] = np.stack(
+        metric_rows = np.stack(
             [np.asarray(metrics[k], dtype=np.float64) for k in SLOT_METRICS], axis=1
         ).astype(np.float64)
-        self._accumulate(r, rows)
+        self._accumulate(r, metric_rows)
         terminated = (alive_n == 0) & (not nc.revive_on_charge)
         truncated = (s.t >= sc.episode_steps) & ~terminated
         obs = observe(s, cfg, dx, dy)
-        return StepResult(obs, r, terminated, truncated, metrics, target, rows)
+        return StepResult(obs, r, terminated, truncated, metrics, target, metric_rows)
 
     def _next_rate(self) -> NDArray[np.float64]:
         nc, s = self.cfg.nodes, self.state
