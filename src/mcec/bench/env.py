@@ -4,23 +4,9 @@ reference."""
 
 from __future__ import annotations
 
-import time
-from collections.abc import Callable
-
 import numpy as np
 
-
-def _rate(step: Callable[[], object], work_per_call: int, seconds: float) -> float:
-    """Work units per second of ``step``, after a short warm-up, over about ``seconds``."""
-    for _ in range(5):
-        step()
-    n, start = 0, time.perf_counter()
-    while True:
-        step()
-        n += 1
-        el = time.perf_counter() - start
-        if el >= seconds and n >= 5:
-            return n * work_per_call / el
+from mcec.bench.timing import rate
 
 
 def core_rate(num_envs: int, seconds: float, backend: str = "auto") -> float:
@@ -40,7 +26,7 @@ def core_rate(num_envs: int, seconds: float, backend: str = "auto") -> float:
         core.step(acts[k[0] % 64])
         k[0] += 1
 
-    return _rate(step, num_envs * core.m, seconds)
+    return rate(step, seconds, num_envs * core.m)
 
 
 def vec_rate(num_envs: int, seconds: float) -> float:
@@ -56,7 +42,7 @@ def vec_rate(num_envs: int, seconds: float) -> float:
         env.step(acts[k[0] % 64])
         k[0] += 1
 
-    return _rate(step, num_envs * env.num_agents, seconds)
+    return rate(step, seconds, num_envs * env.num_agents)
 
 
 def parallel_rate(seconds: float) -> float:
@@ -76,7 +62,7 @@ def parallel_rate(seconds: float) -> float:
         env.step(acts[k[0] % 64])
         k[0] += 1
 
-    return _rate(step, len(env.possible_agents), seconds)
+    return rate(step, seconds, len(env.possible_agents))
 
 
 def mpe_rate(seconds: float) -> float | None:
@@ -95,7 +81,7 @@ def mpe_rate(seconds: float) -> float | None:
             env.reset()
         env.step(acts)
 
-    return _rate(step, len(agents), seconds)
+    return rate(step, seconds, len(agents))
 
 
 def main(seconds: float = 2.0) -> int:

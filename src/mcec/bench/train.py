@@ -10,8 +10,6 @@ target actions once per update instead of once per agent, so the reader sees bot
 from __future__ import annotations
 
 import itertools
-import time
-from collections.abc import Callable
 
 import torch
 from torch import nn
@@ -21,6 +19,7 @@ from mcec.algos.config import TrainConfig
 from mcec.algos.learner import Learner
 from mcec.algos.spec import AgentSpec
 from mcec.algos.threads import configure_threads
+from mcec.bench.timing import rate
 
 # The paper preset: N = 40 nodes, M = 3 UAVs: obs 4 + 4N, state 3N + 4M + 1.
 PAPER_SPEC = AgentSpec(num_agents=3, obs_dim=164, act_dim=3, state_dim=133)
@@ -105,19 +104,6 @@ class LoopMADDPG:
                                 strict=True):
                 for p, t in zip(src.parameters(), dst.parameters(), strict=True):
                     t.lerp_(p, cfg.tau)
-
-
-def rate(fn: Callable[[], object], seconds: float) -> float:
-    """Calls per second of ``fn`` after a warm-up, over about ``seconds``."""
-    for _ in range(5):
-        fn()
-    n, start = 0, time.perf_counter()
-    while True:
-        fn()
-        n += 1
-        el = time.perf_counter() - start
-        if el >= seconds and n >= 5:
-            return n / el
 
 
 def update_flops(learner: Learner, batch: Batch) -> int:
