@@ -2,9 +2,8 @@
 
 :func:`run_episodes` is the trainer's own small evaluator: one episode per seed, played by a
 policy through the batched interface and summarised by the env's ``infos["episode"]``. For the
-BSSN environment :func:`evaluate_bssn` prefers mcec's evaluation harness
-(:mod:`mcec.evaluation`) when it is installed, so trained policies and heuristics share one code
-path and one table; otherwise it falls back to :func:`run_episodes`.
+BSSN environment :func:`evaluate_bssn` uses mcec's evaluation harness (:mod:`mcec.evaluation`),
+so trained policies and heuristics share one code path and one table.
 """
 
 from __future__ import annotations
@@ -52,14 +51,10 @@ def summarize(rows: Sequence[dict[str, float]]) -> dict[str, float]:
 
 def evaluate_bssn(policy: Any, env_cfg: EnvConfig, seeds: Sequence[int]) -> dict[str, float]:
     """Mean episode metrics of ``policy`` on the BSSN env, one episode per seed, through
-    :func:`mcec.evaluation.evaluate` (the harness ``mcec evaluate`` uses) when it is present."""
-    try:
-        from mcec.evaluation import evaluate
-        from mcec.sim.core import EPISODE_METRICS
-    except ImportError:  # pragma: no cover - the harness is part of mcec
-        from mcec.envs.vector import BSSNVecEnv
+    :func:`mcec.evaluation.evaluate` (the harness ``mcec evaluate`` uses)."""
+    from mcec.evaluation import evaluate
+    from mcec.sim.core import EPISODE_METRICS
 
-        return summarize(run_episodes(BSSNVecEnv(env_cfg, len(seeds)), policy, seeds))
     res = evaluate(policy, env_cfg, seeds, episodes=1, timeseries_episodes=0)
     return summarize(res.episodes[list(EPISODE_METRICS)].to_dict("records"))
 

@@ -26,27 +26,31 @@ def preset_dirs() -> list[Path]:
     return [here / "configs", here.parent.parent / "configs"]
 
 
-def available_presets() -> list[str]:
+def available_presets(kind: str = "") -> list[str]:
+    """Names of the presets in ``configs/`` (or in its subfolder ``kind``)."""
     names: set[str] = set()
     for d in preset_dirs():
-        if d.is_dir():
-            names.update(p.stem for p in d.glob("*.yaml"))
+        if (d / kind).is_dir():
+            names.update(p.stem for p in (d / kind).glob("*.yaml"))
     return sorted(names)
 
 
-def resolve_preset(preset: str | Path) -> Path:
-    """A preset name (``"paper"``) or a path to a YAML file."""
+def resolve_preset(preset: str | Path, kind: str = "") -> Path:
+    """A preset name (``"paper"``) or a path to a YAML file; ``kind`` names a subfolder of
+    ``configs/`` (``"reproduce"``, ``"sweeps"``) to look the name up in."""
     p = Path(preset)
+    what = f"{kind} preset" if kind else "preset"
     if p.suffix in {".yaml", ".yml"} or p.exists():
         if not p.is_file():
-            raise ConfigError(f"preset file not found: {p}")
+            raise ConfigError(f"{what} file not found: {p}")
         return p
     for d in preset_dirs():
-        cand = d / f"{preset}.yaml"
+        cand = d / kind / f"{preset}.yaml"
         if cand.is_file():
             return cand
-    hint = _suggest(str(preset), available_presets())
-    raise ConfigError(f"unknown preset {preset!r}{hint}; available: {available_presets()}")
+    names = available_presets(kind)
+    hint = _suggest(str(preset), names)
+    raise ConfigError(f"unknown {what} {preset!r}{hint}; available: {names}")
 
 
 def load_yaml(path: Path) -> dict[str, Any]:

@@ -5,12 +5,17 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import numpy as np
+from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from matplotlib.patches import Circle
 from numpy.typing import NDArray
 
 from mcec.config import EnvConfig
+
+UAV_COLOURS = ("tab:red", "tab:orange", "tab:purple", "tab:brown", "tab:pink", "tab:cyan",
+               "tab:olive", "tab:blue")
+"""One colour per UAV, shared by every picture of the field."""
 
 
 def draw_field(
@@ -37,7 +42,7 @@ def draw_field(
                     vmin=0.0, vmax=cfg.nodes.capacitor_j, s=28, edgecolors="k", linewidths=0.3)
     ax.scatter(node_xy[~live, 0], node_xy[~live, 1], marker="x", c="k", s=30, label="dead node")
     fig.colorbar(sc, cax=cax, label="node energy (J)")
-    colours = ["tab:red", "tab:orange", "tab:purple", "tab:brown", "tab:pink", "tab:cyan"]
+    colours = UAV_COLOURS
     r = cfg.charging.radius_m
     for j in range(uav_pos.shape[0]):
         c = colours[j % len(colours)]
@@ -46,16 +51,21 @@ def draw_field(
         ax.add_patch(_circle(uav_pos[j, :2], max(r, side / 200), c, bool(charging[j])))
         ax.plot(uav_pos[j, 0], uav_pos[j, 1], marker="^", color=c, ms=8, mec="k",
                 label=f"uav_{j}")
-    ax.set_xlim(0, side)
-    ax.set_ylim(0, side)
+    style_field_axes(ax, side, title)
+    canvas.draw()
+    img = np.asarray(canvas.buffer_rgba())[..., :3].copy()
+    return img
+
+
+def style_field_axes(ax: Axes, side_m: float, title: str) -> None:
+    """The square field in metres, equal aspect, labelled axes, title and legend."""
+    ax.set_xlim(0, side_m)
+    ax.set_ylim(0, side_m)
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.set_title(title, fontsize=9)
-    ax.legend(loc="upper right", fontsize=7, framealpha=0.7)
-    canvas.draw()
-    img = np.asarray(canvas.buffer_rgba())[..., :3].copy()
-    return img
+    ax.legend(loc="upper right", fontsize=7, framealpha=0.75)
 
 
 def _circle(xy: NDArray[np.float64], radius: float, colour: str, filled: bool) -> Circle:

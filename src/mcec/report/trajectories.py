@@ -11,14 +11,12 @@ import pandas as pd
 from matplotlib.colors import ListedColormap
 
 from mcec.config import EnvConfig
+from mcec.envs.render import UAV_COLOURS, style_field_axes
 from mcec.experiments import runfolder as rf
 from mcec.experiments.trajectory import load_trajectory
 from mcec.report import style
 from mcec.report.data import Group, trajectory_run
 from mcec.report.figures import FigureFile, new_figure, save
-
-UAV_COLOURS = ("tab:red", "tab:orange", "tab:purple", "tab:brown", "tab:pink", "tab:cyan",
-               "tab:olive", "tab:blue")
 
 
 def _load(group: Group) -> tuple[Any, dict[str, np.ndarray], EnvConfig] | None:
@@ -74,13 +72,7 @@ def fig3_trajectories(group: Group, out_dir: Path, prefix: str = "") -> FigureFi
         bx.plot([], [], "o", color=UAV_COLOURS[j % len(UAV_COLOURS)], label=f"UAV {j + 1}")
     for a, title in ((ax, "(a) trajectories (o start, ^ end)"),
                      (bx, "(b) nodes by the UAV that charged them most")):
-        a.set_xlim(0, side)
-        a.set_ylim(0, side)
-        a.set_aspect("equal")
-        a.set_xlabel("x (m)")
-        a.set_ylabel("y (m)")
-        a.set_title(title, fontsize=9)
-        a.legend(fontsize=7, loc="upper right", framealpha=0.8)
+        style_field_axes(a, side, title)
     fig.suptitle(f"Fig. 3: {_who(row)}, held-out seed {int(traj['seed'])}", fontsize=10)
     png, pdf = save(fig, out_dir, prefix + "fig3")
     minutes = pos.shape[0] * float(traj["slot_s"]) / 60.0
