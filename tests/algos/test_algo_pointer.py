@@ -171,3 +171,29 @@ def test_loaded_pointer_policy_acts_as_the_trainer_s_actor(tmp_path: Path,
     assert pol.actor.head == "pointer"
     np.testing.assert_array_equal(pol.act(obs, env), expect)
     assert np.all(np.hypot(expect[..., 0], expect[..., 1]) <= 1.0 + 1e-6)
+
+
+def test_straight_through_weights_are_one_hot_with_the_softmax_gradient() -> None:
+    from mcec.algos.networks import pointer_weights
+
+    logits = torch.tensor([[0.5, 2.0, -1.0]], requires_grad=True)
+    w = pointer_weights(logits, 2.0, straight_through=True)
+    torch.testing.assert_close(w.detach(), torch.tensor([[0.0, 1.0, 0.0]]))
+    (w * torch.tensor([1.0, 2.0, 3.0])).sum().backward()
+    ref = logits.detach().clone().requires_grad_(True)
+    (torch.softmax(ref / 2.0, dim=-1) * torch.tensor([1.0, 2.0, 3.0])).sum().backward()
+    assert logits.grad is not None and ref.grad is not None
+    torch.testing.assert_close(logits.grad, ref.grad)
+    soft = pointer_weights(logits.detach(), 2.0, straight_through=False)
+    torch.testing.assert_close(soft, torch.softmax(logits.detach() / 2.0, dim=-1))
+
+
+def test_straight_through_pointer_flies_to_one_listed_node(env_cfg: EnvConfig) -> None:
+    cfg = _cfg()
+    feats = NodeFeatures.for_env(cfg, k_nearest=2, k_neediest=2)
+    actor = Actor(2, observation_dim(cfg), 3, (8,), shared=False, activation="relu",
+                  final_init=3e-3, generator=torch.Generator().manual_seed(0), features=feats,
+                  head="pointer", straight_through=True)
+    _set_output(actor, [0.0, 0.0, 3.0, 1.0, 0.0])  # row 2: the neediest node, 2
+    a = actor(torch.as_tensor(_obs(cfg)))
+    np.testing.assert_allclose(a[0, 0, :2].detach().numpy(), REACH[2], rtol=1e-6)

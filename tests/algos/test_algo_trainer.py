@@ -13,7 +13,7 @@ from algos_helpers import tiny_cfg
 from gymnasium import spaces
 
 from mcec.algos import Trainer, bssn_factory
-from mcec.algos.checkpoint import list_checkpoints
+from mcec.algos.checkpoint import list_checkpoints, load_checkpoint
 from mcec.algos.curves import learning_curves, plot_learning_curves
 from mcec.config import EnvConfig
 
@@ -149,3 +149,15 @@ def test_run_folder_holds_config_metrics_eval_and_checkpoints(tmp_path: Path,
     curves = learning_curves([run], window=2)
     assert len(curves) == 4 and curves["algo"].eq("maddpg").all()
     assert plot_learning_curves([run], tmp_path / "curves.png").stat().st_size > 0
+
+
+def test_zero_episodes_evaluates_and_saves_the_initial_networks(tmp_path: Path,
+                                                               env_cfg: EnvConfig) -> None:
+    trainer = Trainer(tiny_cfg(episodes=0), bssn_factory(env_cfg), tmp_path / "run", env_cfg)
+    init = {k: v.clone() for k, v in trainer.learner.actor.state_dict().items()}
+    final = trainer.train()
+    assert final["episode"] == 0 and trainer.env_steps == 0 and trainer.updates == 0
+    ckpts = list_checkpoints(tmp_path / "run" / "checkpoints")
+    assert len(ckpts) == 1
+    saved = load_checkpoint(ckpts[0])["learner"]["actor"]
+    assert all(torch.equal(saved[k], v) for k, v in init.items())

@@ -45,17 +45,39 @@ class NetworkConfig(_Frozen):
     )
     actor_head: Literal["mlp", "pointer"] = Field(
         "mlp", description="mlp: the action is tanh of the actor MLP's output (eq. 12). pointer "
-        "(needs features.kind: egocentric): the horizontal velocity is sum_i softmax(logits / "
-        "pointer_temperature)_i reach_i over the listed nodes' reach commands, z a tanh unit; "
-        "a one-hot softmax flies to node i and stops on it (mcec.algos.networks.Actor)."
+        "(needs features.kind: egocentric or set): the horizontal velocity is sum_i "
+        "softmax(logits / pointer_temperature)_i reach_i over the listed nodes' reach commands "
+        "(every node with set), z a tanh unit; a one-hot softmax flies to node i and stops on "
+        "it (mcec.algos.networks.Actor, mcec.algos.set_networks.SetActor)."
     )
     pointer_temperature: float = Field(
         1.0, gt=0, description="Softmax temperature of the pointer head's logits."
     )
+    pointer_mode: Literal["soft", "straight_through"] = Field(
+        "soft", description="soft: the velocity is the softmax mixture of reach commands. "
+        "straight_through: the executed velocity is the reach command of the argmax node, so "
+        "the UAV stops exactly on it, and the actor's gradient is the softmax's (the "
+        "straight-through estimator, as MADDPG's Gumbel-softmax for discrete actions). A soft "
+        "mixture hovers only when one node has ~90 % of the weight (the hover dead-zone 0.1)."
+    )
+    pointer_prior: float = Field(
+        1.0, ge=0, description="features.kind: set with the pointer head: the learned linear "
+        "term of each node's logit starts at -this on its distance / L, its energy / E_cap and "
+        "'a teammate is nearer' (mcec.algos.set_networks.SetActor), a soft nearest-neediest "
+        "rule; 0 starts from a uniform softmax, which flies every UAV to the nodes' centroid. "
+        "The straight-through argmax does not depend on the scale, the gradient does: at 10 "
+        "the softmax saturates and the actor barely learns (docs/training.md)."
+    )
+    set_embed: tuple[int, ...] = Field(
+        (32,), min_length=1, description="features.kind: set only: widths of the shared "
+        "per-node and per-teammate encoders (mcec.algos.set_networks). One layer of 32: a node "
+        "token has 10 features, and every update encodes M x batch x N tokens (30,720 for the "
+        "paper preset), so the encoder's width sets the update's cost."
+    )
 
     @model_validator(mode="after")
     def _widths(self) -> NetworkConfig:
-        for name in ("actor_hidden", "critic_hidden"):
+        for name in ("actor_hidden", "critic_hidden", "set_embed"):
             if any(w <= 0 for w in getattr(self, name)):
                 raise ValueError(f"{name}: every width must be positive")
         if not self.critic_hidden:
@@ -83,17 +105,26 @@ class FeatureConfig(_Frozen):
     """What the actors (and critics) read: the raw observation, or egocentric sorted node
     features computed from it (:class:`mcec.algos.features.NodeFeatures`; BSSN envs only)."""
 
-    kind: Literal["raw", "egocentric"] = Field(
+    kind: Literal["raw", "egocentric", "set"] = Field(
         "raw", description="raw: the observation as the env gives it (eq. 11). egocentric: the "
         "k nearest and k neediest nodes, sorted, each as (reach command, offset, distance, "
         "energy, age), so that 'fly to the neediest nearby node and stop' is a simple function "
-        "of the input; the buffer still stores raw observations."
+        "of the input; the buffer still stores raw observations. set: every node and teammate "
+        "as a token of a shared encoder with mean and max pooling (mcec.algos.set_networks); "
+        "no weight depends on N or M and all UAVs share the networks, so a policy trained on "
+        "one network size runs on others (docs/beyond.md); k_nearest and k_neediest unused."
     )
     k_nearest: int = Field(4, ge=0, description="Nearest nodes listed, nearest first.")
     k_neediest: int = Field(4, ge=0, description="Lowest-energy live nodes listed, lowest first.")
     critic: bool = Field(
         True, description="Centralized (joint-obs) and local critics read each agent's features "
         "instead of its raw observation; critic_input=state critics read the state either way."
+    )
+    critic_view: Literal["same", "egocentric"] = Field(
+        "same", description="kind: set only: same gives the critics the set view (set "
+        "critics); egocentric gives them the k_nearest + k_neediest listed nodes (fixed-length "
+        "critics, whose first layer sees each listed node's reach command next to the action). "
+        "Only the actor has to run on other N and M; the critics are needed in training only."
     )
 
 
@@ -121,8 +152,9 @@ class TrainConfig(_Frozen):
         100_000, gt=0, description="Replay capacity D in transitions (Table 1)."
     )
     batch_size: int = Field(256, gt=0, description="Mini-batch W (Table 1).")
-    episodes: int = Field(5000, gt=0, description="Training episodes K (Table 1), counted over "
-                          "all parallel environments.")
+    episodes: int = Field(5000, ge=0, description="Training episodes K (Table 1), counted over "
+                          "all parallel environments. 0 trains nothing: the run evaluates and "
+                          "saves the initial networks, an untrained baseline.")
     num_envs: int = Field(8, gt=0, le=4096, description="Parallel environments stepped as a batch.")
     warmup_steps: int = Field(
         5000, ge=0, description="Env steps with uniform random actions before learning starts."
@@ -209,8 +241,12 @@ class TrainConfig(_Frozen):
     @model_validator(mode="after")
     def _buffer(self) -> TrainConfig:
         if self.network.actor_head == "pointer" and self.features.kind == "raw":
-            raise ValueError("network.actor_head: pointer needs features.kind: egocentric (it "
-                             "points at the listed nodes)")
+            raise ValueError("network.actor_head: pointer needs features.kind: egocentric or "
+                             "set (it points at nodes)")
+        if self.features.kind == "egocentric" and self.features.k_nearest + \
+                self.features.k_neediest == 0:
+            raise ValueError("features: k_nearest and k_neediest are both 0, so the egocentric "
+                             "features list no node")
         if self.guided_envs and (self.warmup_controller is None
                                  or self.guided_envs >= self.num_envs):
             raise ValueError("guided_envs: needs a warmup_controller and must be below num_envs "
@@ -234,6 +270,17 @@ class TrainConfig(_Frozen):
         """Whether the critics read the actors' features rather than raw observations."""
         centralized_state = self.critic_scope == "joint" and self.critic_input == "state"
         return self.features.kind != "raw" and self.features.critic and not centralized_state
+
+    @property
+    def set_critics(self) -> bool:
+        """Whether the critics are :class:`mcec.algos.set_networks.SetCritic`."""
+        return self.set_networks and self.critic_features and self.features.critic_view == "same"
+
+    @property
+    def set_networks(self) -> bool:
+        """Whether the actors (and, with :attr:`critic_features`, the critics) are the set
+        networks of :mod:`mcec.algos.set_networks`."""
+        return self.features.kind == "set"
 
     @property
     def critic_scope(self) -> Literal["joint", "local"]:

@@ -30,6 +30,12 @@ from mcec.config import EnvConfig
 NODE_FEATURES = ("reach_x", "reach_y", "dx", "dy", "dist", "energy", "age")
 """Per selected node: the velocity command that reaches it, (dx, dy) / max(dist, reach), then
 its offset and distance / L, energy / E_cap and reading age / T as observed."""
+SET_NODE_FEATURES = (*NODE_FEATURES, "dead", "team_dist", "team_closer")
+"""Per node of the set view (:meth:`NodeFeatures.set_view`): :data:`NODE_FEATURES`, then 1 for a
+node known to be dead, the distance / L from the node to the nearest teammate (sqrt 2 without
+teammates in the observation), and 1 when that teammate is nearer to it than this UAV."""
+TEAM_FEATURES = ("dx", "dy", "dx_fine", "dy_fine")
+"""Per teammate of the set view: its offset / L and ``clip(offset L / reach, -1, 1)``."""
 
 
 def hover_deadzone(actions: NDArray[np.float64], deadzone: float,
@@ -65,6 +71,20 @@ def hover_preimage(actions: NDArray[np.float64], deadzone: float,
     scale = np.where(r > 0, (deadzone + r * (1.0 - deadzone)) / np.maximum(r, 1e-12), 0.0)
     xy *= scale[..., None]
     return np.clip(out, -1.0, 1.0, out=out)
+
+
+def preimage_rows(reach: Tensor, deadzone: float) -> Tensor:
+    """(..., 2) velocity commands of norm <= 1 -> their pre-images under
+    :func:`hover_deadzone`, ``r -> d + r (1 - d)`` in norm, so that the env receives exactly
+    ``reach`` (0 stays 0). A straight-through pointer emits these: without it the dead-zone
+    would shorten every final approach by d V_max slot and the UAV would stop short of its
+    node."""
+    if deadzone == 0.0:
+        return reach
+    r = torch.sqrt((reach * reach).sum(-1, keepdim=True))
+    scale = torch.where(r > 0, (deadzone + r * (1.0 - deadzone)) / r.clamp(min=1e-12),
+                        torch.zeros_like(r))
+    return reach * scale
 
 
 def node_potential(obs: NDArray[np.float32], layout: dict[str, slice], relative: bool,
@@ -108,9 +128,9 @@ class NodeFeatures(nn.Module):
                  k_nearest: int, k_neediest: int) -> None:
         super().__init__()
         n = layout["energy"].stop - layout["energy"].start
-        if not 0 <= k_nearest <= n or not 0 <= k_neediest <= n or k_nearest + k_neediest == 0:
+        if not 0 <= k_nearest <= n or not 0 <= k_neediest <= n:
             raise ValueError(f"features: k_nearest {k_nearest} and k_neediest {k_neediest} must "
-                             f"lie in [0, {n}] (the node count) and not both be 0")
+                             f"lie in [0, {n}] (the node count)")
         self.layout = dict(layout)
         self.reach = reach_m / area_m  # in units of L
         self.fine = area_m / reach_m
@@ -121,6 +141,10 @@ class NodeFeatures(nn.Module):
         self.rows_start = self.head + 2 * self.team_dim
         self.num_rows = k_nearest + k_neediest
         self.out_dim = self.rows_start + self.num_rows * len(NODE_FEATURES)
+
+    def with_rows(self, k_nearest: int, k_neediest: int) -> NodeFeatures:
+        """The same geometry with other listed-row counts."""
+        return NodeFeatures(self.layout, 1.0, self.reach, self.relative, k_nearest, k_neediest)
 
     @classmethod
     def for_env(cls, env_cfg: EnvConfig, k_nearest: int, k_neediest: int) -> NodeFeatures:
@@ -140,6 +164,32 @@ class NodeFeatures(nn.Module):
         den = dist.clamp(min=self.reach)
         return torch.stack([dx / den, dy / den, dx, dy, dist, obs[..., lay["energy"]],
                             obs[..., lay["age"]]], dim=-1)
+
+    def set_view(self, obs: Tensor) -> tuple[Tensor, Tensor, Tensor]:
+        """The observation as sets, for :mod:`mcec.algos.set_networks`: (..., obs_dim) ->
+
+        - own entries (..., 7): position, battery and nearest depot, as observed;
+        - nodes (..., N, 10): :data:`SET_NODE_FEATURES` per node, in observation order;
+        - teammates (..., M - 1, 4): :data:`TEAM_FEATURES`, (..., 0, 4) without
+          ``see_teammates``.
+
+        Nothing here depends on N or M beyond the set sizes.
+        """
+        rows = self.nodes(obs)
+        energy, age = rows[..., 5], rows[..., 6]
+        dead = ((energy <= 0) & (age < 1)).to(rows.dtype)
+        lead = obs.shape[:-1]
+        team = obs[..., self.layout["teammates"]].unflatten(-1, (self.team_dim // 2, 2))
+        if self.team_dim:
+            # node offset minus teammate offset: the node as seen from each teammate (..., N, T, 2)
+            rel = rows[..., None, 2:4] - team[..., None, :, :]
+            td = torch.sqrt((rel * rel).sum(-1)).min(dim=-1).values
+        else:
+            td = torch.full(rows.shape[:-1], 2.0 ** 0.5, dtype=rows.dtype, device=rows.device)
+        closer = (td < rows[..., 4]).to(rows.dtype)
+        nodes = torch.cat([rows, dead[..., None], td[..., None], closer[..., None]], dim=-1)
+        mates = torch.cat([team, (team * self.fine).clamp(-1.0, 1.0)], dim=-1)
+        return obs[..., : self.head], nodes, mates.reshape(*lead, -1, len(TEAM_FEATURES))
 
     def reach_rows(self, features: Tensor) -> Tensor:
         """(..., out_dim) features -> (..., K, 2): the reach commands of the K listed rows

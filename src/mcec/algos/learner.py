@@ -21,14 +21,17 @@ from torch import Tensor, nn
 from mcec.algos.buffer import Batch
 from mcec.algos.config import TrainConfig
 from mcec.algos.features import NodeFeatures
-from mcec.algos.networks import Actor, Critic
+from mcec.algos.models import AnyActor, make_actor, make_critic
 from mcec.algos.spec import AgentSpec
 
 
 def clip_grad_per_network(params: list[nn.Parameter], max_norm: float) -> Tensor:
     """Clip the gradient norm of each stacked network (dim 0 of every parameter) separately,
-    as ``clip_grad_norm_`` would on M separate modules; returns the (G,) pre-clip norms."""
+    as ``clip_grad_norm_`` would on M separate modules; returns the (G,) pre-clip norms. When the
+    leading dims differ (networks that share a part), all of them are clipped as one."""
     grads = [p.grad for p in params if p.grad is not None]
+    if len({g.shape[0] for g in grads}) > 1:  # parts shared by the stacked networks (set critic)
+        grads = [g.unsqueeze(0) for g in grads]  # one network, as clip_grad_norm_ on a module
     sq = torch.stack([g.pow(2).flatten(1).sum(1) for g in grads]).sum(0)
     norm = sq.sqrt()
     scale = (max_norm / (norm + 1e-6)).clamp(max=1.0)
@@ -58,28 +61,21 @@ class Learner:
             raise ValueError(f"features.kind={cfg.features.kind!r} needs exactly a NodeFeatures "
                              "transform (and raw none)")
         self.features = features
-        self.critic_features = features if cfg.critic_features else None
-        net, m, a = cfg.network, spec.num_agents, spec.act_dim
-        obs_in = self.critic_features.out_dim if self.critic_features else spec.obs_dim
+        # Set critics read the raw observation and take their own set view of it; fixed-length
+        # critics of a set actor list k_nearest + k_neediest nodes.
+        self.critic_features = features if cfg.critic_features and not cfg.set_critics else None
+        if self.critic_features is not None and cfg.set_networks:
+            self.critic_features = self.critic_features.with_rows(cfg.features.k_nearest,
+                                                                  cfg.features.k_neediest)
+        critic_features = features if cfg.set_critics else self.critic_features
         self.scope = cfg.critic_scope
-        if self.scope == "local":
-            x_dim, a_dim = obs_in, a
-        elif cfg.critic_input == "state":
-            x_dim, a_dim = spec.state_dim, m * a
-        else:
-            x_dim, a_dim = m * obs_in, m * a
-        heads = 2 if cfg.twin_critics else 1
+        m = spec.num_agents
 
-        def actor() -> Actor:
-            return Actor(m, spec.obs_dim, a, net.actor_hidden, shared=net.share_parameters,
-                         activation=net.activation, final_init=net.final_layer_init,
-                         generator=generator, features=features, head=net.actor_head,
-                         temperature=net.pointer_temperature)
+        def actor() -> AnyActor:
+            return make_actor(cfg, spec, features, generator)
 
-        def critic() -> Critic:
-            return Critic(m, x_dim, a_dim, net.critic_hidden, heads=heads,
-                          shared=net.share_parameters, activation=net.activation,
-                          final_init=net.final_layer_init, generator=generator)
+        def critic() -> nn.Module:
+            return make_critic(cfg, spec, critic_features, generator)
 
         self.actor, self.critic = actor().to(self.device), critic().to(self.device)
         self.actor_target, self.critic_target = actor().to(self.device), critic().to(self.device)

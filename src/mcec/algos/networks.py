@@ -15,7 +15,7 @@ from collections.abc import Sequence
 import torch
 from torch import Tensor, nn
 
-from mcec.algos.features import NodeFeatures
+from mcec.algos.features import NodeFeatures, preimage_rows
 
 _ACTIVATIONS = {
     "relu": torch.relu,
@@ -126,6 +126,21 @@ class AgentMLP(nn.Module):
         return self.net(self._rows(x, with_id=True), e).reshape(self.k, self.m, b, -1)
 
 
+def pointer_weights(logits: Tensor, temperature: float, straight_through: bool) -> Tensor:
+    """(..., K) logits -> (..., K) weights of the pointer head's convex combination.
+
+    Soft: ``softmax(logits / temperature)``. Straight-through (the estimator that MADDPG's
+    discrete actions use with Gumbel-softmax, Lowe et al. 2017; Bengio et al. 2013): the value
+    is the one-hot argmax, so the UAV flies to one node and stops exactly on it, and the
+    gradient is the softmax's, ``hard + soft - soft.detach()``.
+    """
+    soft = torch.softmax(logits / temperature, dim=-1)
+    if not straight_through:
+        return soft
+    hard = nn.functional.one_hot(soft.argmax(dim=-1), soft.shape[-1]).to(soft.dtype)
+    return hard + soft - soft.detach()
+
+
 class Actor(nn.Module):
     """mu_j(o_j) for every UAV j: (M, B, obs_dim) -> (M, B, act_dim) in [-1, 1] (eq. 12).
 
@@ -141,7 +156,10 @@ class Actor(nn.Module):
       (z) are ``tanh(u_{K+1..})``. A one-hot softmax on row i is exactly the command that flies
       to node i and stops on it, so "keep pointing at one node" charges it; ``||a_xy|| <= 1``
       since every reach command has norm <= 1. The action is still a velocity and the critics
-      still read velocities: this parameterizes the deterministic actor, like tanh does.
+      still read velocities: this parameterizes the deterministic actor, like tanh does. With
+      ``straight_through`` the executed weights are one-hot (:func:`pointer_weights`) and the
+      reach commands their pre-images under the hover dead-zone ``hover``
+      (:func:`mcec.algos.features.preimage_rows`).
 
     :meth:`act_and_pre` also returns u, which the action regularizer penalises.
     """
@@ -149,10 +167,12 @@ class Actor(nn.Module):
     def __init__(self, num_agents: int, obs_dim: int, act_dim: int, hidden: Sequence[int], *,
                  shared: bool, activation: str, final_init: float,
                  generator: torch.Generator, features: NodeFeatures | None = None,
-                 head: str = "mlp", temperature: float = 1.0) -> None:
+                 head: str = "mlp", temperature: float = 1.0,
+                 straight_through: bool = False, hover: float = 0.0) -> None:
         super().__init__()
         self.features = features
         self.head, self.temperature = head, temperature
+        self.straight_through, self.hover = straight_through, hover
         in_dim = features.out_dim if features is not None else obs_dim
         out_dim = act_dim
         if head == "pointer":
@@ -173,8 +193,11 @@ class Actor(nn.Module):
             return torch.tanh(u), u
         assert self.features is not None
         k = self.features.num_rows
-        w = torch.softmax(u[..., :k] / self.temperature, dim=-1)  # (M, B, K)
-        xy = (w.unsqueeze(-1) * self.features.reach_rows(x)).sum(dim=-2)  # (M, B, 2)
+        w = pointer_weights(u[..., :k], self.temperature, self.straight_through)  # (M, B, K)
+        reach = self.features.reach_rows(x)
+        if self.straight_through:
+            reach = preimage_rows(reach, self.hover)
+        xy = (w.unsqueeze(-1) * reach).sum(dim=-2)  # (M, B, 2)
         return torch.cat([xy, torch.tanh(u[..., k:])], dim=-1), u
 
     def forward(self, obs: Tensor) -> Tensor:

@@ -13,7 +13,8 @@ from numpy.typing import NDArray
 from mcec.algos.checkpoint import BEST, CheckpointError, load_checkpoint, resolve_checkpoint
 from mcec.algos.config import TrainConfig
 from mcec.algos.features import hover_deadzone
-from mcec.algos.networks import Actor
+from mcec.algos.models import AnyActor, make_actor
+from mcec.algos.spec import AgentSpec
 from mcec.config import EnvConfig
 from mcec.policies.base import Information
 
@@ -33,7 +34,7 @@ class LearnedPolicy:
 
     information: Information = "local"
 
-    def __init__(self, actor: Actor, name: str, obs_dim: int, num_agents: int,
+    def __init__(self, actor: AnyActor, name: str, obs_dim: int, num_agents: int,
                  env_config: EnvConfig | None = None, device: str | torch.device = "cpu",
                  hover: float = 0.0) -> None:
         self.actor, self.name = actor, name
@@ -57,24 +58,32 @@ class LearnedPolicy:
         return hover_deadzone(a, self.hover)
 
 
-def actor_from_payload(payload: dict[str, Any]) -> tuple[Actor, TrainConfig, dict[str, Any]]:
+def actor_from_payload(payload: dict[str, Any], env_cfg: EnvConfig | None = None
+                       ) -> tuple[AnyActor, TrainConfig, dict[str, Any]]:
     """Rebuild the actor of a checkpoint payload (weights loaded), with its input features
-    rebuilt from the stored train and env configs."""
+    rebuilt from the stored train config and ``env_cfg``, by default the stored env config.
+
+    Another ``env_cfg`` is for set networks (``features.kind: set``), whose weights fit any N
+    and M: the actor is then built for that environment's layout.
+    """
     from mcec.algos.trainer import make_features
 
     cfg = TrainConfig.model_validate(payload["config"]["train"])
-    env_data = payload["config"].get("env")
-    env_cfg = EnvConfig.model_validate(env_data) if env_data is not None else None
+    if env_cfg is None:
+        env_data = payload["config"].get("env")
+        env_cfg = EnvConfig.model_validate(env_data) if env_data is not None else None
     sp = payload["spaces"]
-    net = cfg.network
-    actor = Actor(sp["num_agents"], sp["obs_shape"][0], sp["action_shape"][0], net.actor_hidden,
-                  shared=net.share_parameters, activation=net.activation,
-                  final_init=net.final_layer_init, generator=torch.Generator(),
-                  features=make_features(cfg, env_cfg), head=net.actor_head,
-                  temperature=net.pointer_temperature)
+    spec = AgentSpec(sp["num_agents"], sp["obs_shape"][0], sp["action_shape"][0],
+                     sp["state_dim"])
+    actor = make_actor(cfg, spec, make_features(cfg, env_cfg), torch.Generator())
     actor.load_state_dict(payload["learner"]["actor"])
     actor.eval()
     return actor, cfg, sp
+
+
+TRANSFERABLE = frozenset({"num_agents", "obs_shape", "obs_bounds", "state_dim"})
+"""Fingerprint entries that may differ between training and evaluation env for set networks:
+everything that follows from N and M."""
 
 
 def load_policy(path: str | Path, env_cfg: EnvConfig | None = None) -> LearnedPolicy:
@@ -84,18 +93,25 @@ def load_policy(path: str | Path, env_cfg: EnvConfig | None = None) -> LearnedPo
 
     With ``env_cfg``, the checkpoint's spaces are checked against that environment and a mismatch
     raises :class:`~mcec.algos.checkpoint.CheckpointError`; without it the policy carries the
-    training env config in ``policy.env_config`` (None for a non-BSSN env).
+    training env config in ``policy.env_config`` (None for a non-BSSN env). A policy of set
+    networks (``features.kind: set``) runs on any N and M: for it, only the action space and the
+    observation options must match, and the actor is built for ``env_cfg``.
     """
     best = Path(path) / "checkpoints" / BEST
     ckpt = best if Path(path).is_dir() and best.is_file() else resolve_checkpoint(Path(path))
     payload = load_checkpoint(ckpt)
     stored_env = payload["config"].get("env")
     trained_on = EnvConfig.model_validate(stored_env) if stored_env is not None else None
+    cfg = TrainConfig.model_validate(payload["config"]["train"])
+    transfer = cfg.set_networks and env_cfg is not None
     if env_cfg is not None:
         from mcec.algos.spec import fingerprint_mismatch, space_fingerprint
         from mcec.envs.vector import BSSNVecEnv
 
-        diff = fingerprint_mismatch(payload["spaces"], space_fingerprint(BSSNVecEnv(env_cfg, 1)))
+        actual = space_fingerprint(BSSNVecEnv(env_cfg, 1))
+        diff = fingerprint_mismatch(payload["spaces"], actual)
+        if transfer:
+            diff = [d for d in diff if d.partition(":")[0] not in TRANSFERABLE]
         if diff:
             hint = ""
             if trained_on is not None:
@@ -109,10 +125,13 @@ def load_policy(path: str | Path, env_cfg: EnvConfig | None = None) -> LearnedPo
                      if k.startswith("observation.")]
             raise CheckpointError(f"{ckpt}: the policy was trained on other observations than "
                                   f"this environment gives; evaluate with {' '.join(flags)}")
-    actor, cfg, sp = actor_from_payload(payload)
+    actor, cfg, sp = actor_from_payload(payload, env_cfg if transfer else None)
+    obs_dim, agents = sp["obs_shape"][0], sp["num_agents"]
+    if transfer:
+        assert env_cfg is not None
+        obs_dim, agents = actual["obs_shape"][0], actual["num_agents"]
     return LearnedPolicy(actor, f"{cfg.algo}:{ckpt.parent.parent.name or ckpt.name}",
-                         sp["obs_shape"][0], sp["num_agents"], env_cfg or trained_on,
-                         hover=cfg.hover_deadzone)
+                         obs_dim, agents, env_cfg or trained_on, hover=cfg.hover_deadzone)
 
 
 def env_differences(a: EnvConfig, b: EnvConfig) -> list[tuple[str, Any]]:

@@ -60,11 +60,13 @@ def bssn_factory(env_cfg: EnvConfig) -> EnvFactory:
 def make_features(cfg: TrainConfig, env_cfg: EnvConfig | None) -> NodeFeatures | None:
     """The actors' input transform of ``cfg.features`` on this env (None for ``raw``)."""
     if cfg.uses_bssn_transforms and env_cfg is None:
-        raise ValueError("hover_deadzone, features.kind=egocentric, warmup_controller and "
+        raise ValueError("hover_deadzone, features.kind=egocentric or set, warmup_controller and "
                          "node_shaping need the BSSN env config; on other envs leave them off "
                          "(0, raw, null, 0)")
     if cfg.features.kind == "raw" or env_cfg is None:
         return None
+    if cfg.features.kind == "set":  # the set view reads every node: nothing is listed
+        return NodeFeatures.for_env(env_cfg, 0, 0)
     return NodeFeatures.for_env(env_cfg, cfg.features.k_nearest, cfg.features.k_neediest)
 
 

@@ -58,7 +58,19 @@ def _heuristic_names() -> set[str]:
 
 
 def check_methods(spec: SweepSpec) -> None:
-    learned, heuristics = set(learned_methods()), _heuristic_names()
+    algos, heuristics = set(learned_methods()), _heuristic_names()
+    for name, variant in spec.learned.items():
+        if name in heuristics:
+            raise ConfigError(f"learned.{name}: the name of a heuristic; choose another")
+        algo = variant.get("algo", name if name in algos else None)
+        if algo not in algos:
+            raise ConfigError(f"learned.{name}: needs algo: one of {sorted(algos)}"
+                              + (f", got {algo!r}" if algo is not None else ""))
+        if name not in spec.methods:
+            raise ConfigError(f"learned.{name}: not among this sweep's methods")
+        if "seed" in variant:
+            raise ConfigError(f"learned.{name}.seed: set by the sweep's seeds, not here")
+    learned = algos | set(spec.learned)
     known = sorted(learned | heuristics)
     for m in spec.methods:
         if m not in known:
@@ -105,10 +117,12 @@ def _learned_runs(spec: SweepSpec, method: str, env_cfg: EnvConfig,
                   train_point: Mapping[str, Any]) -> list[RunSpec]:
     from mcec.algos.config import TrainConfig
 
-    base = apply_overrides({}, flatten(spec.train, _TRAIN_KEEP))
+    variant = flatten(spec.learned.get(method, {}), _TRAIN_KEEP)
+    algo = variant.pop("algo", method)
+    base = apply_overrides(apply_overrides({}, flatten(spec.train, _TRAIN_KEEP)), variant)
     runs = []
     for seed in spec.seeds:
-        data = apply_overrides(base, {**train_point, "algo": method, "seed": seed})
+        data = apply_overrides(base, {**train_point, "algo": algo, "seed": seed})
         train_cfg = build(TrainConfig, data, prefix="train")
         outside = [k for k in train_cfg.env_overrides if not k.startswith("observation.")]
         if outside:
@@ -147,7 +161,7 @@ def expand(spec: SweepSpec, base_dir: Path | None = None) -> list[SweepRun]:
     """Every run of the sweep, each once (in the order grid point, method, seed), with the grid
     points it stands for."""
     check_methods(spec)
-    learned = set(learned_methods())
+    learned = set(learned_methods()) | set(spec.learned)
     preset = resolve_preset_path(spec.preset, base_dir)
     common_env = flatten(spec.env)
     by_id: dict[str, tuple[RunSpec, list[dict[str, Any]]]] = {}
@@ -169,4 +183,20 @@ def expand(spec: SweepSpec, base_dir: Path | None = None) -> list[SweepRun]:
             for run in runs:
                 entry = by_id.setdefault(run.run_id, (run, []))
                 entry[1].append(point)
-    return [SweepRun(run, tuple(points)) for run, points in by_id.values()]
+    return share_trainings([SweepRun(run, tuple(points)) for run, points in by_id.values()])
+
+
+def share_trainings(runs: list[SweepRun]) -> list[SweepRun]:
+    """Learned runs that differ only in their evaluation env (a grid over env keys with the
+    training env fixed by ``train_env``) get one :attr:`RunSpec.shared_training`: trained once,
+    evaluated on each env."""
+    count: dict[str | None, int] = {}
+    for r in runs:
+        count[r.run.training_id] = count.get(r.run.training_id, 0) + 1
+    out = []
+    for r in runs:
+        tid = r.run.training_id
+        if tid is not None and count[tid] > 1:
+            r = SweepRun(r.run.model_copy(update={"shared_training": tid}), r.points)
+        out.append(r)
+    return out

@@ -4,6 +4,9 @@ Sweep folder (``mcec sweep --out DIR``)::
 
     DIR/sweeps/NAME.yaml     manifest: the sweep file as loaded, and its runs with their points
     DIR/runs/RUN_ID/         one folder per run (below)
+    DIR/trained/TRAINING_ID/ a training that several runs share (RunSpec.shared_training): its
+                             train/ folder, and ``trained``, written once it is complete; each
+                             such run's train/ is a symbolic link to it
     DIR/results.csv          the results index (:func:`mcec.experiments.load_results`), refreshed
                              after every sweep
 
@@ -33,6 +36,8 @@ SWEEPS_DIR = "sweeps"
 RESULTS_CSV = "results.csv"
 RUN_YAML = "run.yaml"
 TRAIN_DIR = "train"
+TRAINED_DIR = "trained"
+TRAINED_MARKER = "trained"
 EVAL_DIR = "eval"
 TRAJECTORY = "trajectory.npz"
 ERROR = "error.txt"

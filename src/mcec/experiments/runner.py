@@ -75,7 +75,9 @@ def _prepare(run: RunSpec, run_dir: Path) -> None:
     for name in (rf.ERROR, rf.TRAJECTORY):
         (run_dir / name).unlink(missing_ok=True)
     train_dir = run_dir / rf.TRAIN_DIR
-    if train_dir.exists() and not any((train_dir / "checkpoints").glob("ckpt-*.pt")):
+    if train_dir.is_symlink():
+        train_dir.unlink()
+    elif train_dir.exists() and not any((train_dir / "checkpoints").glob("ckpt-*.pt")):
         shutil.rmtree(train_dir)
     text = yaml.safe_dump(run.model_dump(mode="json"), sort_keys=False)
     rf.atomic_write_text(run_dir / rf.RUN_YAML, text)
@@ -100,6 +102,26 @@ def _train(run: RunSpec, train_dir: Path) -> float:
                           train_dir, env_cfg)
     trainer.train()
     return time.perf_counter() - t0
+
+
+def _train_shared(run: RunSpec, run_dir: Path) -> float:
+    """Train ``run.shared_training`` once, under an exclusive lock so that parallel workers
+    wait for it instead of training it twice, then link ``run_dir/train`` to it; returns this
+    run's training wall time (0 when another run trained it)."""
+    import fcntl
+
+    assert run.shared_training is not None
+    shared = run_dir.parent.parent / rf.TRAINED_DIR / run.shared_training
+    shared.mkdir(parents=True, exist_ok=True)
+    wall = 0.0
+    with open(shared / ".lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)  # released when the file closes
+        if not (shared / rf.TRAINED_MARKER).is_file():
+            wall = _train(run, shared / rf.TRAIN_DIR)
+            rf.atomic_write_text(shared / rf.TRAINED_MARKER, f"{run.run_id}\n")
+    target = Path("..") / ".." / rf.TRAINED_DIR / run.shared_training / rf.TRAIN_DIR
+    (run_dir / rf.TRAIN_DIR).symlink_to(target, target_is_directory=True)
+    return wall
 
 
 def _policy(run: RunSpec, run_dir: Path, env_cfg: Any) -> Any:
@@ -128,7 +150,11 @@ def execute_run(run: RunSpec, run_dir: str | Path) -> RunOutcome:
         threads = int(run.train["torch_threads"]) if run.train else 1
         configure_threads(threads)
         _prepare(run, path)
-        train_s = _train(run, path / rf.TRAIN_DIR) if run.kind == "learned" else 0.0
+        train_s = 0.0
+        if run.shared_training is not None:
+            train_s = _train_shared(run, path)
+        elif run.kind == "learned":
+            train_s = _train(run, path / rf.TRAIN_DIR)
         env_cfg = EnvConfig.model_validate(run.env)
         seeds = eval_seeds(run.eval.seeds)
         t1 = time.perf_counter()

@@ -69,6 +69,11 @@ class SweepSpec(_Frozen):
         "shorter episodes); evaluation uses the run's env.")
     controllers: dict[str, dict[str, Any]] = Field(
         default_factory=dict, description="Heuristic name -> its parameters.")
+    learned: dict[str, dict[str, Any]] = Field(
+        default_factory=dict, description="Named learned variants, usable in methods: name -> "
+        "TrainConfig fields applied on top of train (nested or dotted), with algo (maddpg, "
+        "iddpg, matd3) unless the name is an algorithm; e.g. an untrained baseline "
+        "{algo: matd3, episodes: 0}.")
     eval: EvalSpec = EvalSpec()
     methods: tuple[str, ...] = Field(min_length=1)
     seeds: tuple[int, ...] = Field((0,), min_length=1, description="Training seeds of the "
@@ -129,6 +134,10 @@ class RunSpec(_Frozen):
     train_env: dict[str, Any] | None = Field(None, description="EnvConfig while training.")
     controller: dict[str, Any] | None = Field(None, description="Heuristic parameters.")
     eval: EvalSpec = EvalSpec()
+    shared_training: str | None = Field(
+        None, description="Folder name, under the sweep's trained/, of a training that runs "
+        "of this sweep with the same method, seed, train and train_env share: the policy is "
+        "trained once and evaluated on each run's env (transfer, docs/beyond.md).")
 
     @property
     def kind(self) -> Kind:
@@ -136,9 +145,24 @@ class RunSpec(_Frozen):
 
     @property
     def digest(self) -> str:
-        """First 12 hex digits of the SHA-256 of the canonical JSON of this spec."""
-        text = json.dumps(self.model_dump(mode="json"), sort_keys=True, separators=(",", ":"))
+        """First 12 hex digits of the SHA-256 of the canonical JSON of this spec (without
+        ``shared_training`` when it is unset, so run identities from before it stay)."""
+        data = self.model_dump(mode="json")
+        if data["shared_training"] is None:
+            del data["shared_training"]
+        text = json.dumps(data, sort_keys=True, separators=(",", ":"))
         return hashlib.sha256(text.encode()).hexdigest()[:12]
+
+    @property
+    def training_id(self) -> str | None:
+        """``METHOD-sSEED-DIGEST`` of what the training depends on (method, seed, train,
+        train_env); None for a heuristic."""
+        if self.train is None:
+            return None
+        data = {"method": self.method, "seed": self.seed, "train": self.train,
+                "train_env": self.train_env}
+        text = json.dumps(data, sort_keys=True, separators=(",", ":"))
+        return f"{self.method}-s{self.seed}-{hashlib.sha256(text.encode()).hexdigest()[:12]}"
 
     @property
     def run_id(self) -> str:

@@ -18,6 +18,7 @@ import yaml
 
 from mcec.config import ConfigError
 from mcec.experiments.results import load_results
+from mcec.experiments.yamlio import flatten
 from mcec.report import style
 from mcec.report.data import Group, grid_manifests, paper_groups
 from mcec.report.document import Block, Code, Heading, Image, Para, Table, to_markdown
@@ -126,6 +127,12 @@ def _scaling_blocks(root: Path, index: pd.DataFrame, out: Path) -> list[Block]:
         key = str(man["_key"])
         kind = "Scenarios" if "preset" in man["spec"]["grid"] else "Scaling"
         blocks.append(Heading(f"{kind}: sweep {key}"))
+        train_env = man["spec"].get("train_env") or {}
+        if train_env:
+            flat = ", ".join(f"{k} = {v}" for k, v in flatten(train_env).items())
+            blocks.append(Para(f"The learned methods are trained with {flat} and evaluated "
+                               "unchanged at every grid point (a transfer study); the "
+                               "heuristics run at each point."))
         fig, trade = tradeoff_figure(man, index, out)
         blocks += _img(fig)
         if not trade.empty:

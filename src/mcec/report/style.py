@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import zlib
 from collections.abc import Iterable
 
 METHOD_ORDER = ("maddpg", "iddpg", "matd3", "partition-greedy", "kmeans", "two-layer", "njnp",
@@ -20,7 +21,9 @@ def label(method: str) -> str:
 
 
 def colour(method: str) -> str:
-    i = METHOD_ORDER.index(method) if method in METHOD_ORDER else hash(method) % len(_COLOURS)
+    # crc32, not hash(): str hashes change from process to process (PYTHONHASHSEED)
+    i = (METHOD_ORDER.index(method) if method in METHOD_ORDER
+         else zlib.crc32(method.encode()) % len(_COLOURS))
     return _COLOURS[i % len(_COLOURS)]
 
 

@@ -1,0 +1,238 @@
+"""Actors and critics that read the nodes, and the teammates, as sets (``features.kind: set``).
+
+The fixed-length networks of :mod:`mcec.algos.networks` read N nodes and M - 1 teammates as one
+vector, so their weights fit one (N, M) only. Here every node is a token: one shared encoder maps
+each node's :data:`~mcec.algos.features.SET_NODE_FEATURES`, with the UAV's own entries, to an
+embedding, and the network reads the mean and the maximum of the embeddings over the set (Deep
+Sets, Zaheer et al. 2017); teammates get an encoder of their own. No weight has a shape that
+depends on N or M, and all UAVs share one network (a UAV's identity is its own observation, not
+an agent id), so a policy trained with N = 40 and M = 3 runs unchanged on N = 160 or M = 5.
+
+The pointer head keeps its meaning over the whole set: each node gets a logit from additive
+attention between its embedding and the UAV's context (Bahdanau et al. 2015; the pointer network
+of Vinyals et al. 2015), and the horizontal velocity is the softmax-weighted mean of the nodes'
+reach commands. Nodes known to be dead get no weight.
+
+Shapes: the leading dims of the fixed-length networks are kept, (M, B, obs_dim) in, (M, B, A)
+out for actors and (K, M, B) for K critic heads. Inside, a set of S tokens per row is
+(G, R, S, F) with G stacked networks (1 for the actor, K critic heads) and R = M B rows.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Sequence
+
+import torch
+from torch import Tensor, nn
+
+from mcec.algos.features import SET_NODE_FEATURES, TEAM_FEATURES, NodeFeatures, preimage_rows
+from mcec.algos.networks import _ACTIVATIONS, StackedLinear, StackedMLP, pointer_weights
+
+OWN = 7
+"""Own entries of the set view: position (3), battery (1), nearest depot (3)."""
+PRIOR_FEATURES = ("dist", "energy", "team_closer")
+"""Node features whose weights in the pointer's linear prior term start at ``-prior``."""
+DEAD_LOGIT = 1e4
+"""Subtracted from a dead node's pointer logit: exp(-1e4) is 0, so it gets no weight."""
+
+
+def pool(tokens: Tensor) -> Tensor:
+    """(G, R, S, d) -> (G, R, 2d): the mean and the maximum over the set; zeros for S = 0."""
+    if tokens.shape[-2] == 0:
+        return tokens.new_zeros((*tokens.shape[:-2], 2 * tokens.shape[-1]))
+    return torch.cat([tokens.mean(dim=-2), tokens.amax(dim=-2)], dim=-1)
+
+
+class SetEncoder(nn.Module):
+    """G stacked token encoders: tokens (G, R, S, F) and a per-row context (G, R, C) ->
+    embeddings (G, R, S, d), ``d = widths[-1]``, activation after every layer.
+
+    The first layer is ``token W_t + context W_c + b``, the context part computed once per row
+    and broadcast over the set (the same as one layer on the concatenation, without the copies).
+    """
+
+    def __init__(self, groups: int, token_dim: int, context_dim: int, widths: Sequence[int],
+                 activation: str, generator: torch.Generator) -> None:
+        super().__init__()
+        fan0 = token_dim + context_dim
+        self.first = StackedLinear(groups, token_dim, widths[0], generator, fan_in=fan0)
+        self.context = (StackedLinear(groups, context_dim, widths[0], generator, bias=False,
+                                      fan_in=fan0) if context_dim else None)
+        self.rest = nn.ModuleList(StackedLinear(groups, a, b, generator)
+                                  for a, b in itertools.pairwise(widths))
+        self.act = _ACTIVATIONS[activation]
+        self.out_dim = widths[-1]
+
+    def forward(self, tokens: Tensor, context: Tensor | None = None) -> Tensor:
+        g, r, s, f = tokens.shape
+        if s == 0:
+            return tokens.new_zeros((g, r, 0, self.out_dim))
+        h = self.first(tokens.reshape(g, r * s, f)).view(g, r, s, -1)
+        if self.context is not None:
+            assert context is not None, "this encoder's first layer takes a per-row context"
+            h = h + self.context(context).unsqueeze(2)
+        h = self.act(h)
+        for layer in self.rest:
+            h = self.act(layer(h.reshape(g, r * s, -1)).view(g, r, s, -1))
+        return h
+
+
+class SetActor(nn.Module):
+    """mu(o_j) for every UAV j with one shared set network: (M, B, obs_dim) -> (M, B, A).
+
+    Context c = MLP(own entries, pool(node embeddings), pool(teammate embeddings)), widths
+    ``hidden``. Heads, as :class:`mcec.algos.networks.Actor`'s:
+
+    - ``"mlp"``: ``a = tanh(W c)``.
+    - ``"pointer"``: logit_i = v . act(W_e e_i + W_c c) + w_p . x_i for every node i (x_i its
+      :data:`~mcec.algos.features.SET_NODE_FEATURES`), minus :data:`DEAD_LOGIT` for a dead
+      one; ``a_xy = sum_i softmax(logit / temperature)_i reach_i`` and the other components
+      ``tanh(W c)`` (with ``straight_through``, the executed weights are the one-hot argmax,
+      see :func:`mcec.algos.networks.pointer_weights`, and the reach commands are their
+      pre-images under the trainer's hover dead-zone ``hover``,
+      :func:`mcec.algos.features.preimage_rows`, so the env gets the exact command). The
+      linear term w_p is learned and starts at ``-prior`` on the distance, the energy and "a
+      teammate is nearer" (0 elsewhere): the untrained actor prefers near, needy nodes that no
+      teammate is closer to, a soft nearest-job-next, where a uniform softmax over N nodes
+      would send every UAV to the nodes' centroid, into each other.
+
+    :meth:`act_and_pre` returns the pre-activations u (the learned logits without the prior,
+    and the tanh inputs), which the action regularizer penalises.
+    """
+
+    def __init__(self, features: NodeFeatures, act_dim: int, hidden: Sequence[int],
+                 embed: Sequence[int], *, activation: str, final_init: float,
+                 generator: torch.Generator, head: str = "mlp",
+                 temperature: float = 1.0, prior: float = 0.0,
+                 straight_through: bool = False, hover: float = 0.0) -> None:
+        super().__init__()
+        if head not in ("mlp", "pointer"):
+            raise ValueError(f"unknown actor head {head!r} (mlp or pointer)")
+        if head == "pointer" and act_dim < 2:
+            raise ValueError("actor head 'pointer' needs a horizontal velocity action")
+        self.features, self.head, self.temperature = features, head, temperature
+        self.prior_scale, self.straight_through = prior, straight_through
+        self.hover = hover
+        self.act_dim = act_dim
+        self.nodes = SetEncoder(1, len(SET_NODE_FEATURES), OWN, embed, activation, generator)
+        self.team = SetEncoder(1, len(TEAM_FEATURES), 0, embed, activation, generator)
+        d = self.nodes.out_dim
+        ctx_widths = list(hidden) or [d]
+        self.ctx = SetEncoder(1, OWN + 4 * d, 0, ctx_widths, activation, generator)
+        c = self.ctx.out_dim
+        tanh_out = act_dim - 2 if head == "pointer" else act_dim
+        self.out = StackedLinear(1, c, tanh_out, generator, init_scale=final_init)
+        if head == "pointer":
+            self.key = StackedLinear(1, d, d, generator, fan_in=d + c)
+            self.query = StackedLinear(1, c, d, generator, bias=False, fan_in=d + c)
+            self.score = StackedLinear(1, d, 1, generator, init_scale=final_init, bias=False)
+            self.prior = StackedLinear(1, len(SET_NODE_FEATURES), 1, generator, bias=False)
+            with torch.no_grad():
+                self.prior.weight.zero_()
+                for name in PRIOR_FEATURES:
+                    self.prior.weight[0, SET_NODE_FEATURES.index(name), 0] = -prior
+        self.act = _ACTIVATIONS[activation]
+
+    def act_and_pre(self, obs: Tensor) -> tuple[Tensor, Tensor]:
+        """(M, B, obs_dim) -> actions (M, B, A) and pre-activations (M, B, N + A - 2) for the
+        pointer head, (M, B, A) for mlp."""
+        m, b = obs.shape[0], obs.shape[1]
+        own, nodes, team = self.features.set_view(obs.reshape(1, m * b, -1))
+        e = self.nodes(nodes, own)  # (1, R, N, d)
+        ctx = torch.cat([own, pool(e), pool(self.team(team))], dim=-1)
+        c = self.ctx(ctx.unsqueeze(2)).squeeze(2)  # (1, R, c)
+        u_out = self.out(c)
+        if self.head == "mlp":
+            return torch.tanh(u_out).view(m, b, -1), u_out.view(m, b, -1)
+        n = e.shape[2]
+        k = self.key(e.reshape(1, -1, e.shape[-1])).view(1, m * b, n, -1)
+        logits = self.score(self.act(k + self.query(c).unsqueeze(2)).reshape(1, m * b * n, -1))
+        logits = logits.view(1, m * b, n)
+        prior = self.prior(nodes.reshape(1, m * b * n, -1)).view(1, m * b, n)
+        masked = logits + prior - DEAD_LOGIT * nodes[..., SET_NODE_FEATURES.index("dead")]
+        w = pointer_weights(masked, self.temperature, self.straight_through)
+        reach = nodes[..., 0:2]
+        if self.straight_through:
+            reach = preimage_rows(reach, self.hover)
+        xy = (w.unsqueeze(-1) * reach).sum(dim=-2)
+        a = torch.cat([xy, torch.tanh(u_out)], dim=-1)
+        return a.view(m, b, -1), torch.cat([logits, u_out], dim=-1).view(m, b, -1)
+
+    def forward(self, obs: Tensor) -> Tensor:
+        return self.act_and_pre(obs)[0]
+
+
+class SetCritic(nn.Module):
+    """K heads of one shared set critic per UAV j: ``forward(x, a)`` -> (K, M, B).
+
+    Agent j's value reads its own entries and action, pool(its node embeddings) and
+    pool(teammate embeddings), through an MLP of widths ``hidden``. The K heads share the node
+    encoder, as image-based twin critics share their encoder (DrQ, Kostrikov et al. 2020): it
+    is the costly part (M B N tokens), and the heads' own team encoders and MLPs keep their
+    estimates apart. The actions join after the node pooling, so the actor update (eq. 24)
+    differentiates only the small part of the critic.
+
+    - ``scope="joint"`` (MADDPG, MATD3): x is the joint raw observation (B, M obs_dim) and a the
+      joint action (B, M A), or (M, B, M A) with agent j's own copy (eq. 24). A teammate token
+      is (its position minus j's / L, its battery fraction, its action), taken from the joint
+      observation and action: the centralized critic of eq. (20), with j's own view of the nodes.
+    - ``scope="local"`` (IDDPG): x (M, B, obs_dim), a (M, B, A); teammate tokens are the
+      offsets j observes (none without ``see_teammates``).
+    """
+
+    def __init__(self, num_agents: int, features: NodeFeatures, act_dim: int,
+                 hidden: Sequence[int], embed: Sequence[int], *, heads: int, scope: str,
+                 activation: str, final_init: float, generator: torch.Generator) -> None:
+        super().__init__()
+        if scope not in ("joint", "local"):
+            raise ValueError(f"unknown critic scope {scope!r}")
+        self.m, self.k, self.a, self.scope = num_agents, heads, act_dim, scope
+        self.features = features
+        self.nodes = SetEncoder(1, len(SET_NODE_FEATURES), OWN, embed, activation, generator)
+        team_in = 3 + act_dim if scope == "joint" else len(TEAM_FEATURES)
+        self.team = SetEncoder(heads, team_in, 0, embed, activation, generator)
+        d = self.nodes.out_dim
+        self.q = StackedMLP(heads, OWN + act_dim + 4 * d, hidden, 1, activation, final_init,
+                            generator)
+        others = [[k for k in range(num_agents) if k != j] for j in range(num_agents)]
+        self.register_buffer("others", torch.tensor(others, dtype=torch.long).view(
+            num_agents, num_agents - 1), persistent=False)
+
+    others: Tensor  # (M, M - 1) teammate indices of each agent
+
+    def _joint_team(self, obs: Tensor, acts: Tensor) -> Tensor:
+        """Teammate tokens (M, B, M - 1, 3 + A) from raw obs (M, B, D) and each agent's copy of
+        the joint action (M, B, M, A)."""
+        m, b = obs.shape[0], obs.shape[1]
+        xy, bat = obs[..., 0:2], obs[..., 3:4]  # (M, B, 2), (M, B, 1)
+        idx = self.others  # (M, M - 1)
+        mate_xy = xy.transpose(0, 1)[:, idx].permute(1, 0, 2, 3)  # (M, B, M - 1, 2)
+        mate_bat = bat.transpose(0, 1)[:, idx].permute(1, 0, 2, 3)
+        mate_a = torch.gather(acts, 2, idx.view(m, 1, -1, 1).expand(m, b, -1, self.a))
+        return torch.cat([mate_xy - xy.unsqueeze(2), mate_bat, mate_a], dim=-1)
+
+    def forward(self, x: Tensor, a: Tensor) -> Tensor:
+        m, k = self.m, self.k
+        if self.scope == "joint":
+            b = x.shape[0]
+            obs = x.view(b, m, -1).transpose(0, 1)  # (M, B, D)
+            acts = (a.view(b, m, self.a).unsqueeze(0).expand(m, -1, -1, -1) if a.dim() == 2
+                    else a.view(m, b, m, self.a))  # (M, B, M, A): agent j's copy
+            own_a = torch.diagonal(acts, dim1=0, dim2=2).permute(2, 0, 1)  # (M, B, A)
+        else:
+            obs, own_a = x, a
+            b = x.shape[1]
+        own, nodes, team = self.features.set_view(obs)
+        if self.scope == "joint":
+            team = self._joint_team(obs, acts)
+        r = m * b
+
+        def rows(t: Tensor) -> Tensor:  # (M, B, ...) -> (K, R, ...), shared by the K heads
+            return t.reshape(1, r, *t.shape[2:]).expand(k, *([-1] * (t.dim() - 1)))
+
+        g = pool(self.nodes(nodes.reshape(1, r, *nodes.shape[2:]), own.reshape(1, r, -1)))
+        t = self.team(rows(team))
+        own_sa = torch.cat([own, own_a], dim=-1)
+        q = self.q(torch.cat([rows(own_sa), g.expand(k, -1, -1), pool(t)], dim=-1))  # (K, R, 1)
+        return q.view(k, m, b)
