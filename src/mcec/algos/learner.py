@@ -17,6 +17,7 @@ import numpy as np
 import torch
 from numpy.typing import NDArray
 from torch import Tensor, nn
+from torch.optim import optimizer as _optim
 
 from mcec.algos.buffer import Batch
 from mcec.algos.config import TrainConfig
@@ -32,12 +33,51 @@ def clip_grad_per_network(params: list[nn.Parameter], max_norm: float) -> Tensor
     grads = [p.grad for p in params if p.grad is not None]
     if len({g.shape[0] for g in grads}) > 1:  # parts shared by the stacked networks (set critic)
         grads = [g.unsqueeze(0) for g in grads]  # one network, as clip_grad_norm_ on a module
-    sq = torch.stack([g.pow(2).flatten(1).sum(1) for g in grads]).sum(0)
-    norm = sq.sqrt()
-    scale = (max_norm / (norm + 1e-6)).clamp(max=1.0)
-    for g in grads:
-        g.mul_(scale.view(-1, *([1] * (g.dim() - 1))))
+    # the norm of the per-parameter norms, as clip_grad_norm_ computes it: one reduction per
+    # parameter and one multiply for all of them
+    norm = torch.linalg.vector_norm(torch.stack(
+        [torch.linalg.vector_norm(g, dim=_DIMS[g.dim()]) for g in grads]), dim=0)
+    scale = (max_norm / (norm + 1e-6)).clamp_(max=1.0)
+    views = {d: scale.view(-1, *([1] * (d - 1))) for d in {g.dim() for g in grads}}
+    torch._foreach_mul_(grads, [views[g.dim()] for g in grads])
     return norm
+
+
+_DIMS = {d: tuple(range(1, d)) for d in range(2, 9)}
+
+
+def _adam_step(opt: torch.optim.Optimizer) -> None:
+    """``opt.step()``. For a fused single-group Adam whose state exists and which has no hooks,
+    the two kernels ``step`` itself ends in (``_foreach_add_`` on the step counts, then
+    ``_fused_adam_``), called directly: ``Optimizer.step``'s Python bookkeeping is ~0.15 ms, as
+    long as the kernel for these small networks."""
+    group = opt.param_groups[0]
+    params: list[Tensor] = group["params"]
+    if (len(opt.param_groups) != 1 or not isinstance(opt, torch.optim.Adam)
+            or not group.get("fused") or group.get("amsgrad") or group.get("maximize")
+            or group.get("differentiable") or group.get("capturable")
+            or group.get("decoupled_weight_decay")
+            or not all(isinstance(v, float) for v in (group["lr"], *group["betas"]))
+            or opt._optimizer_step_pre_hooks
+            or opt._optimizer_step_post_hooks or _optim._global_optimizer_pre_hooks
+            or _optim._global_optimizer_post_hooks or getattr(opt, "grad_scale", None) is not None
+            or getattr(opt, "found_inf", None) is not None):
+        opt.step()
+        return
+    grads = [p.grad for p in params if p.grad is not None]
+    states = [opt.state.get(p) for p in params]
+    if len(grads) < len(params) or any(not st for st in states):
+        opt.step()  # skipped parameters, or the first step (it creates the state)
+        return
+    beta1, beta2 = group["betas"]
+    steps = [st["step"] for st in states]  # type: ignore[index]
+    torch._foreach_add_(steps, 1)
+    torch._fused_adam_(
+        params, grads, [st["exp_avg"] for st in states],  # type: ignore[index]
+        [st["exp_avg_sq"] for st in states], [], steps,  # type: ignore[index]
+        amsgrad=False, lr=group["lr"], beta1=beta1, beta2=beta2,
+        weight_decay=group["weight_decay"], eps=group["eps"], maximize=False,
+        grad_scale=None, found_inf=None)
 
 
 class Learner:
@@ -149,8 +189,8 @@ class Learner:
         self.critic_opt.zero_grad(set_to_none=True)
         critic_loss.backward()
         if cfg.grad_clip_norm is not None:
-            clip_grad_per_network(list(self.critic.parameters()), cfg.grad_clip_norm)
-        self.critic_opt.step()
+            clip_grad_per_network(self._params(self.critic), cfg.grad_clip_norm)
+        _adam_step(self.critic_opt)
         out = {"critic_loss": critic_loss.detach() / q.shape[1], "q": q[0].detach().mean(),
                "q_target": z.mean()}
         self.num_updates += 1
@@ -177,7 +217,8 @@ class Learner:
 
     def _actor_step(self, batch: Batch) -> Tensor:
         cfg = self.cfg
-        for p in self.critic.parameters():  # the actor loss must not build critic weight grads
+        critic_params = self._params(self.critic)
+        for p in critic_params:  # the actor loss must not build critic weight grads
             p.requires_grad_(False)
         mu, pre = self.actor.act_and_pre(batch.obs)
         q_pi = self.critic(*self.actor_critic_input(batch.obs, batch.actions, mu, batch.state))[0]
@@ -187,17 +228,29 @@ class Learner:
         self.actor_opt.zero_grad(set_to_none=True)
         loss.backward()
         if cfg.grad_clip_norm is not None:
-            clip_grad_per_network(list(self.actor.parameters()), cfg.grad_clip_norm)
-        self.actor_opt.step()
-        for p in self.critic.parameters():
+            clip_grad_per_network(self._params(self.actor), cfg.grad_clip_norm)
+        _adam_step(self.actor_opt)
+        for p in critic_params:
             p.requires_grad_(True)
         return loss.detach() / q_pi.shape[0]
 
     @torch.no_grad()
     def soft_update(self) -> None:
         """Eq. (15): theta' <- tau theta + (1 - tau) theta' for every actor and critic."""
-        for net, tgt in ((self.actor, self.actor_target), (self.critic, self.critic_target)):
-            torch._foreach_lerp_(list(tgt.parameters()), list(net.parameters()), self.cfg.tau)
+        targets: list[Tensor] = [*self._params(self.actor_target),
+                                 *self._params(self.critic_target)]
+        online: list[Tensor] = [*self._params(self.actor), *self._params(self.critic)]
+        torch._foreach_lerp_(targets, online, self.cfg.tau)
+
+    def _params(self, net: nn.Module) -> list[nn.Parameter]:
+        """``list(net.parameters())``, listed once per network: an update asks for it ten
+        times, and walking the module tree each time costs more than the kernels it feeds."""
+        cache: dict[int, tuple[nn.Module, list[nn.Parameter]]] = self.__dict__.setdefault(
+            "_param_lists", {})
+        hit = cache.get(id(net))
+        if hit is None or hit[0] is not net:
+            hit = cache[id(net)] = (net, list(net.parameters()))
+        return hit[1]
 
     # ------------------------------------------------------------------ state
     def state_dict(self) -> dict[str, Any]:

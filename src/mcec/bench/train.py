@@ -19,7 +19,7 @@ from mcec.algos.config import TrainConfig
 from mcec.algos.learner import Learner
 from mcec.algos.spec import AgentSpec
 from mcec.algos.threads import configure_threads
-from mcec.bench.timing import rate
+from mcec.bench.timing import rates
 
 # The paper preset: N = 40 nodes, M = 3 UAVs: obs 7 + 4N, state 3N + 4M + 1.
 PAPER_SPEC = AgentSpec(num_agents=3, obs_dim=164, act_dim=3, state_dim=133)
@@ -108,34 +108,47 @@ class LoopMADDPG:
 
 def update_flops(learner: Learner, batch: Batch) -> int:
     """Floating-point operations of one batched update, counted by torch's FlopCounterMode
-    (matrix products only, forward and backward)."""
+    (matrix products only, forward and backward; in-place ``baddbmm_`` counted as ``baddbmm``)."""
     from torch.utils.flop_counter import FlopCounterMode
 
-    with FlopCounterMode(display=False) as fc:
+    with FlopCounterMode(display=False,
+                         custom_mapping={torch.ops.aten.baddbmm_: _baddbmm_flop}) as fc:
         learner.update(batch)
     return int(fc.get_total_flops())
 
 
-def matmul_gflops(n: int, seconds: float) -> float:
-    a, b = torch.rand(n, n), torch.rand(n, n)
-    out = torch.empty(n, n)
-    return rate(lambda: torch.mm(a, b, out=out), seconds) * 2 * n**3 / 1e9
+def _baddbmm_flop(self_shape: tuple[int, ...], a_shape: tuple[int, ...],
+                  b_shape: tuple[int, ...], out_shape: object = None, **kwargs: object) -> int:
+    """torch's formula for ``bmm``/``baddbmm``: 2 b m k n (the addition is not counted)."""
+    b, m, k = a_shape
+    return 2 * b * m * k * b_shape[-1]
+
+
+MATMUL_N = 2048
 
 
 def measure(cfg: TrainConfig, spec: AgentSpec, seconds: float) -> dict[str, float]:
-    """Updates/s (each: sample a batch from a 20k-transition buffer, one update), both ways."""
+    """Updates/s (each: sample a batch from a 20k-transition buffer, one update) of the batched
+    learner and both loops, and the GFLOP/s of a large matmul, measured in turns
+    (:func:`mcec.bench.timing.rates`) so that all four see the same machine load."""
     gen = torch.Generator().manual_seed(0)
     buf = random_buffer(spec, 20_000, gen)
     w = cfg.batch_size
     learner = Learner(cfg, spec, torch.Generator().manual_seed(1))
     flops = update_flops(learner, buf.sample(w, gen))
-    batched = rate(lambda: learner.update(buf.sample(w, gen)), seconds)
     literal, shared = LoopMADDPG(cfg, spec, False), LoopMADDPG(cfg, spec, True)
-    loop = rate(lambda: literal.update(buf.sample(w, gen)), seconds)
-    loop_shared = rate(lambda: shared.update(buf.sample(w, gen)), seconds)
-    mm = matmul_gflops(2048, seconds)
-    return {"batched": batched, "loop": loop, "loop_shared": loop_shared, "flops": flops,
-            "gflops": batched * flops / 1e9, "matmul": mm}
+    n = MATMUL_N
+    a, b = torch.rand(n, n), torch.rand(n, n)
+    out = torch.empty(n, n)
+    r = rates({
+        "batched": lambda: learner.update(buf.sample(w, gen)),
+        "loop": lambda: literal.update(buf.sample(w, gen)),
+        "loop_shared": lambda: shared.update(buf.sample(w, gen)),
+        "matmul": lambda: torch.mm(a, b, out=out),
+    }, seconds)
+    return {"batched": r["batched"], "loop": r["loop"], "loop_shared": r["loop_shared"],
+            "flops": flops, "gflops": r["batched"] * flops / 1e9,
+            "matmul": r["matmul"] * 2 * n**3 / 1e9}
 
 
 def main(seconds: float = 2.0, threads: int = 1, overrides: dict[str, object] | None = None,
@@ -163,5 +176,6 @@ def main(seconds: float = 2.0, threads: int = 1, overrides: dict[str, object] | 
               f"{r['gflops']:8.1f} {r['matmul']:11.1f} {100 * r['gflops'] / r['matmul']:5.1f}"
               f"{mark}")
     print("loop: Algorithm 1 as written (target actions of all agents inside the agent loop); "
-          "loop1: target actions computed once per update; mm: 2048^3 fp32 matmul")
+          f"loop1: target actions computed once per update; mm: {MATMUL_N}^3 fp32 matmul; "
+          "all four measured in turns of 0.1 s")
     return 0
