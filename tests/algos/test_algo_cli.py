@@ -43,3 +43,13 @@ def test_bad_keys_and_bad_checkpoints_are_clear_errors(tmp_path: Path,
     foreign.write_bytes(b"junk")
     assert main(["train", "--resume", str(foreign)]) == 2
     assert f"{foreign}: unreadable" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("path", sorted((Path(__file__).resolve().parents[2] / "configs"
+                                         / "train").glob("*.yaml")), ids=lambda p: p.name)
+def test_every_training_config_file_resolves(path: Path) -> None:
+    from mcec.commands.train import resolve_configs
+
+    train_cfg, env_cfg = resolve_configs(str(path), {}, {})
+    assert train_cfg.episodes > 0 and env_cfg.scenario.num_nodes == 40
+    assert env_cfg.observation.global_nodes  # both learn on every node's true energy

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from mcec.algos import TrainConfig
@@ -19,3 +21,16 @@ def test_a_critic_without_hidden_layers_is_rejected() -> None:
     # Its action branch joins at the first hidden layer: without one it would ignore actions.
     with pytest.raises(ValueError, match="critic_hidden"):
         TrainConfig(network={"critic_hidden": ()})
+
+
+def test_nested_env_overrides_add_keys_instead_of_replacing_a_section() -> None:
+    from mcec.commands.train import resolve_configs
+
+    base = {"observation.global_nodes": True, "reward.avg_weight": 100.0}
+    cfg = TrainConfig(env_overrides={**base, "reward": {"avg_mode": "delta"}})
+    assert cfg.env_overrides == {**base, "reward.avg_mode": "delta"}
+    path = Path(__file__).resolve().parents[2] / "configs" / "train" / "matd3-set.yaml"
+    train_cfg, env_cfg = resolve_configs(str(path),
+                                         {"env_overrides.observation.see_teammates": False}, {})
+    assert env_cfg.observation.global_nodes and not env_cfg.observation.see_teammates
+    assert env_cfg.reward.avg_weight == 100.0

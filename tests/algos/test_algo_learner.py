@@ -159,3 +159,23 @@ def test_per_network_clipping_equals_clip_grad_norm() -> None:
         nn.utils.clip_grad_norm_(params, 1.0)
         for p, q in zip(params, net.parameters(), strict=True):
             torch.testing.assert_close(p.grad, q.grad[g])  # type: ignore[index]
+
+
+def test_td3_bc_actor_loss_on_hand_computed_terms() -> None:
+    lr = learner(cfg(bc_alpha=2.5, action_reg=0.0))
+    batch = random_batch(SPEC, 32, torch.Generator().manual_seed(4))
+    with torch.no_grad():
+        mu = lr.actor(batch.obs)
+        q = lr.critic(*lr.actor_critic_input(batch.obs, batch.actions, mu, batch.state))[0]
+    lam = 2.5 / q.abs().mean(dim=-1)
+    bc = (mu - batch.actions).pow(2).sum(dim=-1).mean(dim=-1)
+    want = -(lam * q.mean(dim=-1) - bc).sum() / 3
+    got = lr._actor_step(batch)
+    torch.testing.assert_close(got, want)
+    # the pull toward the buffer's actions: with the critic's term negligible, actor steps move
+    # mu(o) toward the stored actions
+    tiny = learner(cfg(bc_alpha=1e-6, action_reg=0.0, actor_lr=1e-2))
+    before = (tiny.actor(batch.obs) - batch.actions).pow(2).mean()
+    for _ in range(30):
+        tiny._actor_step(batch)
+    assert (tiny.actor(batch.obs) - batch.actions).pow(2).mean() < 0.8 * before

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from typing import Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
 Algo = Literal["maddpg", "iddpg", "matd3"]
 CriticInput = Literal["joint-obs", "state"]
@@ -172,6 +172,13 @@ class TrainConfig(_Frozen):
         "of saturation (the original MADDPG code uses 1e-3)."
     )
     reward_scale: float = Field(1.0, gt=0, description="Rewards are multiplied by this in eq. 22.")
+    bc_alpha: float | None = Field(
+        None, gt=0, description="TD3+BC (Fujimoto & Gu 2021): the actor maximises lambda Q_j - "
+        "||mu_j(o_j) - a_j||^2 over the buffer's actions a_j, lambda = bc_alpha / mean |Q_j| "
+        "(2.5 in that paper). With warmup_controller and guided_envs the buffer holds the "
+        "heuristic's actions, so this pulls the actors toward it where the critic is unsure. "
+        "null: eq. 24 alone."
+    )
     policy_delay: int = Field(2, ge=1, description="matd3: critic updates per actor update.")
     target_noise: float = Field(0.2, ge=0, description="matd3: std of target smoothing noise.")
     target_noise_clip: float = Field(0.5, ge=0, description="matd3: clip of that noise.")
@@ -237,6 +244,16 @@ class TrainConfig(_Frozen):
         default_factory=dict, description="Dotted env overrides the run applies on top of the "
         "preset (e.g. observation.see_teammates); stored in the resolved config."
     )
+
+    @field_validator("env_overrides", mode="before")
+    @classmethod
+    def _dotted(cls, v: Any) -> Any:
+        """Nested entries become dotted keys, later ones winning: ``--set
+        env_overrides.reward.avg_mode=delta`` on a file with flat ``reward.*`` keys must add one
+        key, not replace the whole reward section."""
+        from mcec.config import flatten
+
+        return flatten(v) if isinstance(v, dict) else v
 
     @model_validator(mode="after")
     def _buffer(self) -> TrainConfig:

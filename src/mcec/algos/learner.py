@@ -224,7 +224,14 @@ class Learner:
         q_pi = self.critic(*self.actor_critic_input(batch.obs, batch.actions, mu, batch.state))[0]
         # Eq. 24: ascend Q_j along a_{u_j} = mu_j(o_j); the regularizer keeps tanh (or the
         # pointer's softmax) unsaturated.
-        loss = -q_pi.mean(dim=-1).sum() + cfg.action_reg * pre.pow(2).mean(dim=(1, 2)).sum()
+        q_term = q_pi.mean(dim=-1)  # (M,)
+        if cfg.bc_alpha is not None:
+            # TD3+BC (Fujimoto & Gu 2021): lambda Q - (mu(o) - a)^2 with lambda = alpha / mean|Q|
+            # per agent, so the pull toward the buffer's actions keeps its weight at any Q scale.
+            lam = cfg.bc_alpha / q_pi.abs().mean(dim=-1).detach().clamp(min=1e-6)
+            bc = (mu - batch.actions).pow(2).sum(dim=-1).mean(dim=-1)  # (M,)
+            q_term = lam * q_term - bc
+        loss = -q_term.sum() + cfg.action_reg * pre.pow(2).mean(dim=(1, 2)).sum()
         self.actor_opt.zero_grad(set_to_none=True)
         loss.backward()
         if cfg.grad_clip_norm is not None:

@@ -171,3 +171,18 @@ def _format(model: type[BaseModel], exc: ValidationError, prefix: str) -> str:
             continue
         lines.append(f"{dotted}: {msg}{shown}")
     return "invalid configuration:\n  " + "\n  ".join(lines)
+
+
+def flatten(data: Mapping[str, Any], keep: frozenset[str] = frozenset(),
+            prefix: str = "") -> dict[str, Any]:
+    """Nested mapping -> dotted keys (``{"a": {"b": 1}}`` -> ``{"a.b": 1}``); keys already dotted
+    stay as they are. Mappings under a dotted key listed in ``keep`` are kept whole (values that
+    are dicts, such as ``TrainConfig.env_overrides``)."""
+    out: dict[str, Any] = {}
+    for key, value in data.items():
+        dotted = f"{prefix}{key}"
+        if isinstance(value, Mapping) and dotted not in keep:
+            out.update(flatten(value, keep, f"{dotted}."))
+        else:
+            out[dotted] = value
+    return out

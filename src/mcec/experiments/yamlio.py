@@ -8,13 +8,15 @@ reported as :class:`mcec.config.ConfigError` with the file and line.
 from __future__ import annotations
 
 import re
-from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
 import yaml
 
 from mcec.config import ConfigError
+from mcec.config.loader import flatten
+
+__all__ = ["flatten", "load_strict_yaml"]
 
 _FLOAT_WITHOUT_DOT = re.compile(r"^[-+]?\d+[eE][-+]?\d+$")
 
@@ -67,18 +69,3 @@ def load_strict_yaml(path: Path) -> dict[str, Any]:
     if not isinstance(data, dict):
         raise ConfigError(f"{path}: the top level must be a mapping")
     return data
-
-
-def flatten(data: Mapping[str, Any], keep: frozenset[str] = frozenset(),
-            prefix: str = "") -> dict[str, Any]:
-    """Nested mapping -> dotted keys (``{"a": {"b": 1}}`` -> ``{"a.b": 1}``); keys already dotted
-    stay as they are. Mappings under a dotted key listed in ``keep`` are kept whole (values that
-    are dicts, such as ``TrainConfig.env_overrides``)."""
-    out: dict[str, Any] = {}
-    for key, value in data.items():
-        dotted = f"{prefix}{key}"
-        if isinstance(value, Mapping) and dotted not in keep:
-            out.update(flatten(value, keep, f"{dotted}."))
-        else:
-            out[dotted] = value
-    return out

@@ -1,0 +1,78 @@
+"""Update cost of the set networks (features.kind: set) against the fixed-length networks over
+the egocentric 4 + 4 listed nodes, both with the pointer head, measured in turns in one run
+(mcec.bench.timing.rates), on the paper preset at M = 3, batch 256, one torch thread.
+
+    .venv/bin/python scripts/bench_set_update.py [--seconds 3]
+
+Recorded in docs/performance.md ('Set networks').
+"""
+
+from __future__ import annotations
+
+import argparse
+
+import numpy as np
+import torch
+
+from mcec.algos.buffer import ReplayBuffer
+from mcec.algos.config import TrainConfig
+from mcec.algos.learner import Learner
+from mcec.algos.spec import AgentSpec
+from mcec.algos.threads import configure_threads
+from mcec.algos.trainer import make_features
+from mcec.bench.timing import rates
+from mcec.config import EnvConfig, load_env_config
+from mcec.envs.vector import BSSNVecEnv
+
+FLAGS = {"observation.global_nodes": True, "observation.see_teammates": True}
+
+
+def filled_buffer(env_cfg: EnvConfig, spec: AgentSpec, steps: int = 40,
+                  envs: int = 16) -> ReplayBuffer:
+    """Real observations of random play (the update's cost does not depend on the values)."""
+    env = BSSNVecEnv(env_cfg, envs)
+    buf = ReplayBuffer(steps * envs, spec.num_agents, spec.obs_dim, spec.act_dim, None)
+    obs, _ = env.reset(seed=0)
+    rng = np.random.default_rng(0)
+    for _ in range(steps):
+        a = rng.uniform(-1, 1, (envs, spec.num_agents, spec.act_dim))
+        nxt, r, term, _, infos = env.step(a)
+        buf.add(obs, a, r, infos["final_observation"], term)
+        obs = nxt
+    return buf
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__)
+    p.add_argument("--seconds", type=float, default=3.0)
+    args = p.parse_args()
+    configure_threads(1)
+    env_cfg = load_env_config("paper", FLAGS)
+    env = BSSNVecEnv(env_cfg, 1)
+    spec = AgentSpec.of(env)
+    buf = filled_buffer(env_cfg, spec)
+    gen = torch.Generator().manual_seed(0)
+    batch = buf.sample(256, gen)
+    variants = {
+        "egocentric": {"features": {"kind": "egocentric"}},
+        "set": {"features": {"kind": "set"}},
+        "set, egocentric critics": {"features": {"kind": "set", "critic_view": "egocentric"}},
+    }
+    fns = {}
+    for algo in ("maddpg", "matd3"):
+        for name, extra in variants.items():
+            cfg = TrainConfig.model_validate({"algo": algo, "network": {"actor_head": "pointer"},
+                                              **extra})
+            learner = Learner(cfg, spec, torch.Generator().manual_seed(1),
+                              features=make_features(cfg, env_cfg))
+            fns[f"{algo}, {name}"] = (lambda lr=learner: lr.update(batch))
+    got = rates(fns, args.seconds)
+    print("| learner | updates/s | relative to egocentric |")
+    print("| --- | ---: | ---: |")
+    for key, r in got.items():
+        base = got[f"{key.split(',')[0]}, egocentric"]
+        print(f"| {key} | {r:.1f} | {r / base:.2f} |")
+
+
+if __name__ == "__main__":
+    main()
