@@ -30,7 +30,7 @@ def test_nested_env_overrides_add_keys_instead_of_replacing_a_section() -> None:
     cfg = TrainConfig(env_overrides={**base, "reward": {"avg_mode": "delta"}})
     assert cfg.env_overrides == {**base, "reward.avg_mode": "delta"}
     path = Path(__file__).resolve().parents[2] / "configs" / "train" / "matd3-set.yaml"
-    train_cfg, env_cfg = resolve_configs(str(path),
-                                         {"env_overrides.observation.see_teammates": False}, {})
+    _, env_cfg = resolve_configs(str(path),
+                                 {"env_overrides.observation.see_teammates": False}, {})
     assert env_cfg.observation.global_nodes and not env_cfg.observation.see_teammates
     assert env_cfg.reward.avg_weight == 100.0
