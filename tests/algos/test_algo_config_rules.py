@@ -34,3 +34,12 @@ def test_nested_env_overrides_add_keys_instead_of_replacing_a_section() -> None:
                                  {"env_overrides.observation.see_teammates": False}, {})
     assert env_cfg.observation.global_nodes and not env_cfg.observation.see_teammates
     assert env_cfg.reward.avg_weight == 100.0
+
+
+def test_egocentric_critics_of_a_set_actor_need_listed_nodes() -> None:
+    from mcec.algos import FeatureConfig
+
+    with pytest.raises(ValueError, match="list no node"):
+        TrainConfig(features=FeatureConfig(kind="set", critic_view="egocentric", k_nearest=0,
+                                           k_neediest=0))
+    TrainConfig(features=FeatureConfig(kind="set", k_nearest=0, k_neediest=0))  # set critics

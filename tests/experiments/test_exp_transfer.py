@@ -15,6 +15,7 @@ from mcec.cli import main
 from mcec.config import ConfigError
 from mcec.experiments import load_results
 from mcec.experiments.expand import expand, load_sweep
+from mcec.experiments.runner import schedule
 
 TRANSFER = {
     "grid": {"scenario.num_nodes": [6, 12], "scenario.num_uavs": [2, 3]},
@@ -47,7 +48,11 @@ def test_runs_that_differ_only_in_the_eval_env_share_one_training(write_sweep: A
     del data["shared_training"]
     text = json.dumps(data, sort_keys=True, separators=(",", ":"))
     assert alone.digest == hashlib.sha256(text.encode()).hexdigest()[:12]
-    assert learned[0].digest != alone.digest
+    # sharing follows from the other runs of the sweep: it must not change a run's identity
+    assert learned[0].digest == alone.digest
+    # the first run of each training is scheduled before the second of any
+    mixed = [*learned, *[r.model_copy(update={"shared_training": "other"}) for r in learned]]
+    assert [r.shared_training for r in schedule(mixed)][:2] == [learned[0].training_id, "other"]
 
 
 def test_a_shared_training_runs_once_and_every_env_evaluates_it(
@@ -102,3 +107,15 @@ def test_bad_learned_variants_are_named(write_sweep: Any, learned: dict[str, Any
     spec, base = load_sweep(path)
     with pytest.raises(ConfigError, match=match):
         expand(spec, base)
+
+
+def test_a_variant_adds_env_overrides_to_the_sweep_s(write_sweep: Any) -> None:
+    path = _sweep(write_sweep, methods=["matd3", "prior"],
+                  learned={"prior": {"algo": "matd3", "episodes": 0,
+                                     "env_overrides": {"observation": {"see_teammates": True}}}})
+    spec, base = load_sweep(path)
+    prior = next(r.run for r in expand(spec, base) if r.run.method == "prior")
+    assert prior.train is not None
+    assert prior.train["env_overrides"] == {"observation.global_nodes": True,
+                                            "observation.see_teammates": True}
+    assert prior.env["observation"]["global_nodes"] and prior.env["observation"]["see_teammates"]

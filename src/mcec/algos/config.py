@@ -260,8 +260,9 @@ class TrainConfig(_Frozen):
         if self.network.actor_head == "pointer" and self.features.kind == "raw":
             raise ValueError("network.actor_head: pointer needs features.kind: egocentric or "
                              "set (it points at nodes)")
-        if self.features.kind == "egocentric" and self.features.k_nearest + \
-                self.features.k_neediest == 0:
+        lists = self.features.kind == "egocentric" or (
+            self.features.kind == "set" and self.features.critic_view == "egocentric")
+        if lists and self.features.k_nearest + self.features.k_neediest == 0:
             raise ValueError("features: k_nearest and k_neediest are both 0, so the egocentric "
                              "features list no node")
         if self.guided_envs and (self.warmup_controller is None

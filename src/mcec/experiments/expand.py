@@ -117,7 +117,8 @@ def _learned_runs(spec: SweepSpec, method: str, env_cfg: EnvConfig,
                   train_point: Mapping[str, Any]) -> list[RunSpec]:
     from mcec.algos.config import TrainConfig
 
-    variant = flatten(spec.learned.get(method, {}), _TRAIN_KEEP)
+    # Not kept whole: a variant's env_overrides add keys to the sweep's instead of replacing them.
+    variant = flatten(spec.learned.get(method, {}))
     algo = variant.pop("algo", method)
     base = apply_overrides(apply_overrides({}, flatten(spec.train, _TRAIN_KEEP)), variant)
     runs = []

@@ -202,6 +202,21 @@ class SweepResult:
         return [o for o in self.outcomes if o.status == "failed"]
 
 
+def schedule(runs: Sequence[RunSpec]) -> list[RunSpec]:
+    """The order runs are handed to the workers: longest first, for better packing; among equal
+    costs, the first run of every shared training before the second of any, so that workers
+    train different things instead of waiting on one training's lock. Stable otherwise."""
+    seen: dict[str, int] = {}
+    keys = []
+    for r in runs:
+        k = 0
+        if r.shared_training is not None:
+            k = seen.get(r.shared_training, 0)
+            seen[r.shared_training] = k + 1
+        keys.append((-r.cost, k))
+    return [r for _, r in sorted(zip(keys, runs, strict=True), key=lambda p: p[0])]
+
+
 def write_manifest(spec: SweepSpec, runs: Sequence[SweepRun], out: Path) -> Path:
     """``out/sweeps/NAME.yaml``: the spec and, per run, the grid points it stands for."""
     manifest = {"name": spec.name, "grid": list(spec.grid),
@@ -244,7 +259,7 @@ def run_sweep(spec: SweepSpec | str | Path, out: str | Path, backend: Backend | 
     for k, o in enumerate(outcomes, 1):
         if on_outcome:
             on_outcome(o, k, total)
-    todo.sort(key=lambda r: -r.cost)  # longest first: better packing on the workers
+    todo = schedule(todo)
     tasks = [(r, str(out / rf.RUNS_DIR / r.run_id)) for r in todo]
     if tasks:
         for o in (backend or LocalBackend()).run(execute_run, tasks):

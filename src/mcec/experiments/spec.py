@@ -145,11 +145,12 @@ class RunSpec(_Frozen):
 
     @property
     def digest(self) -> str:
-        """First 12 hex digits of the SHA-256 of the canonical JSON of this spec (without
-        ``shared_training`` when it is unset, so run identities from before it stay)."""
+        """First 12 hex digits of the SHA-256 of the canonical JSON of this spec, without
+        ``shared_training``: it follows from method, seed, train and train_env, and whether a
+        training is shared depends on the other runs of the sweep, which must not change a
+        run's identity."""
         data = self.model_dump(mode="json")
-        if data["shared_training"] is None:
-            del data["shared_training"]
+        del data["shared_training"]
         text = json.dumps(data, sort_keys=True, separators=(",", ":"))
         return hashlib.sha256(text.encode()).hexdigest()[:12]
 
