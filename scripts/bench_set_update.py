@@ -11,35 +11,19 @@ from __future__ import annotations
 
 import argparse
 
-import numpy as np
 import torch
 
-from mcec.algos.buffer import ReplayBuffer
 from mcec.algos.config import TrainConfig
 from mcec.algos.learner import Learner
 from mcec.algos.spec import AgentSpec
 from mcec.algos.threads import configure_threads
 from mcec.algos.trainer import make_features
 from mcec.bench.timing import rates
-from mcec.config import EnvConfig, load_env_config
+from mcec.bench.train import played_buffer
+from mcec.config import load_env_config
 from mcec.envs.vector import BSSNVecEnv
 
 FLAGS = {"observation.global_nodes": True, "observation.see_teammates": True}
-
-
-def filled_buffer(env_cfg: EnvConfig, spec: AgentSpec, steps: int = 40,
-                  envs: int = 16) -> ReplayBuffer:
-    """Real observations of random play (the update's cost does not depend on the values)."""
-    env = BSSNVecEnv(env_cfg, envs)
-    buf = ReplayBuffer(steps * envs, spec.num_agents, spec.obs_dim, spec.act_dim, None)
-    obs, _ = env.reset(seed=0)
-    rng = np.random.default_rng(0)
-    for _ in range(steps):
-        a = rng.uniform(-1, 1, (envs, spec.num_agents, spec.act_dim))
-        nxt, r, term, _, infos = env.step(a)
-        buf.add(obs, a, r, infos["final_observation"], term)
-        obs = nxt
-    return buf
 
 
 def main() -> None:
@@ -48,9 +32,8 @@ def main() -> None:
     args = p.parse_args()
     configure_threads(1)
     env_cfg = load_env_config("paper", FLAGS)
-    env = BSSNVecEnv(env_cfg, 1)
-    spec = AgentSpec.of(env)
-    buf = filled_buffer(env_cfg, spec)
+    spec = AgentSpec.of(BSSNVecEnv(env_cfg, 1))
+    buf = played_buffer(BSSNVecEnv(env_cfg, 16), 40)  # the update's cost ignores the values
     gen = torch.Generator().manual_seed(0)
     batch = buf.sample(256, gen)
     variants = {

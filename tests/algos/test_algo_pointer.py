@@ -141,16 +141,9 @@ def test_learner_update_moves_the_pointer_logits() -> None:
     feats = NodeFeatures.for_env(cfg_env, 2, 2)
     learner = Learner(cfg, spec, torch.Generator().manual_seed(0), features=feats)
     assert learner.actor.mlp.net.out.weight.shape[-1] == 4 + 1  # K logits and z
-    from mcec.algos.buffer import ReplayBuffer
+    from mcec.bench.train import played_buffer
 
-    buf = ReplayBuffer(100, spec.num_agents, spec.obs_dim, spec.act_dim, None)
-    obs, _ = env.reset(seed=0)
-    rng = np.random.default_rng(0)
-    for _ in range(10):
-        a = rng.uniform(-1, 1, (4, 2, 3))
-        nxt, r, term, _, infos = env.step(a)
-        buf.add(obs, a, r, infos["final_observation"], term)
-        obs = nxt
+    buf = played_buffer(env, 10)
     before = learner.actor.mlp.net.out.weight.detach().clone()
     learner.update(buf.sample(32, learner.gen))
     assert not torch.equal(before, learner.actor.mlp.net.out.weight)

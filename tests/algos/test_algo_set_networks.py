@@ -226,29 +226,26 @@ def test_fixed_length_policy_still_refuses_another_size(tmp_path: Path) -> None:
         load_policy(tmp_path / "run", _env(n=6, m=3))
 
 
+def _learner(cfg: TrainConfig, env_cfg: EnvConfig) -> Learner:
+    """The learner of ``cfg`` for M = 3 UAVs on ``env_cfg``, features built for it."""
+    from mcec.algos.trainer import make_features
+
+    spec = AgentSpec(3, observation_dim(env_cfg), 3, state_dim(env_cfg))
+    return Learner(cfg, spec, torch.Generator().manual_seed(0),
+                   features=make_features(cfg, env_cfg))
+
+
 @pytest.mark.parametrize("algo", ["maddpg", "iddpg", "matd3"])
 def test_set_learner_update_changes_every_network(algo: str) -> None:
     env_cfg = _env(n=5, m=3)
     cfg = TrainConfig(algo=algo, features=SET, batch_size=8, warmup_steps=8, buffer_size=64,
                       network=NetworkConfig(actor_hidden=(8,), critic_hidden=(8,),
                                             actor_head="pointer", set_embed=(4,)))
-    spec = AgentSpec(3, observation_dim(env_cfg), 3, state_dim(env_cfg))
-    from mcec.algos.trainer import make_features
-
-    learner = Learner(cfg, spec, torch.Generator().manual_seed(0),
-                      features=make_features(cfg, env_cfg))
+    learner = _learner(cfg, env_cfg)
     assert isinstance(learner.actor, SetActor) and isinstance(learner.critic, SetCritic)
-    from mcec.algos.buffer import ReplayBuffer
+    from mcec.bench.train import played_buffer
 
-    buf = ReplayBuffer(64, 3, spec.obs_dim, 3, None)
-    env = BSSNVecEnv(env_cfg, 4)
-    obs, _ = env.reset(seed=0)
-    rng = np.random.default_rng(0)
-    for _ in range(4):
-        a = rng.uniform(-1, 1, (4, 3, 3))
-        nxt, r, term, _, infos = env.step(a)
-        buf.add(obs, a, r, infos["final_observation"], term)
-        obs = nxt
+    buf = played_buffer(BSSNVecEnv(env_cfg, 4), 4)
     a0 = {k: v.clone() for k, v in learner.actor.state_dict().items()}
     c0 = {k: v.clone() for k, v in learner.critic.state_dict().items()}
     for _ in range(2):
@@ -302,7 +299,6 @@ def test_straight_through_pointer_hands_the_env_the_exact_reach_command() -> Non
 
 def test_set_actor_with_egocentric_critics() -> None:
     from mcec.algos.networks import Critic
-    from mcec.algos.trainer import make_features
 
     env_cfg = _env(n=6, m=3)
     cfg = TrainConfig(algo="maddpg", batch_size=8, warmup_steps=8, buffer_size=64,
@@ -310,9 +306,7 @@ def test_set_actor_with_egocentric_critics() -> None:
                                              k_neediest=1),
                       network=NetworkConfig(actor_hidden=(8,), critic_hidden=(8,),
                                             actor_head="pointer", set_embed=(4,)))
-    spec = AgentSpec(3, observation_dim(env_cfg), 3, state_dim(env_cfg))
-    learner = Learner(cfg, spec, torch.Generator().manual_seed(0),
-                      features=make_features(cfg, env_cfg))
+    learner = _learner(cfg, env_cfg)
     assert isinstance(learner.actor, SetActor) and isinstance(learner.critic, Critic)
     assert learner.critic_features is not None and learner.critic_features.num_rows == 3
     obs = _random_obs(env_cfg, 3, 4, seed=0)

@@ -101,12 +101,14 @@ class Learner:
             raise ValueError(f"features.kind={cfg.features.kind!r} needs exactly a NodeFeatures "
                              "transform (and raw none)")
         self.features = features
-        # Set critics read the raw observation and take their own set view of it; fixed-length
-        # critics of a set actor list k_nearest + k_neediest nodes.
-        self.critic_features = features if cfg.critic_features and not cfg.set_critics else None
-        if self.critic_features is not None and cfg.set_networks:
-            self.critic_features = self.critic_features.with_rows(cfg.features.k_nearest,
-                                                                  cfg.features.k_neediest)
+        # What critic_obs applies before the critic input is formed. Set critics read the raw
+        # observation and take their own set view of it (they get the features themselves);
+        # fixed-length critics of a set actor list k_nearest + k_neediest nodes.
+        self.critic_features: NodeFeatures | None = None
+        if features is not None and cfg.critic_features and not cfg.set_critics:
+            self.critic_features = (features.with_rows(cfg.features.k_nearest,
+                                                       cfg.features.k_neediest)
+                                    if cfg.set_networks else features)
         critic_features = features if cfg.set_critics else self.critic_features
         self.scope = cfg.critic_scope
         m = spec.num_agents

@@ -112,9 +112,7 @@ class SetActor(nn.Module):
         if head == "pointer" and act_dim < 2:
             raise ValueError("actor head 'pointer' needs a horizontal velocity action")
         self.features, self.head, self.temperature = features, head, temperature
-        self.prior_scale, self.straight_through = prior, straight_through
-        self.hover = hover
-        self.act_dim = act_dim
+        self.straight_through, self.hover = straight_through, hover
         self.nodes = SetEncoder(1, len(SET_NODE_FEATURES), OWN, embed, activation, generator)
         self.team = SetEncoder(1, len(TEAM_FEATURES), 0, embed, activation, generator)
         d = self.nodes.out_dim

@@ -11,13 +11,14 @@ from __future__ import annotations
 
 import itertools
 
+import numpy as np
 import torch
 from torch import nn
 
 from mcec.algos.buffer import Batch, ReplayBuffer
 from mcec.algos.config import TrainConfig
 from mcec.algos.learner import Learner
-from mcec.algos.spec import AgentSpec
+from mcec.algos.spec import AgentSpec, VecEnv
 from mcec.algos.threads import configure_threads
 from mcec.bench.timing import rates
 
@@ -40,6 +41,21 @@ def random_buffer(spec: AgentSpec, size: int, gen: torch.Generator) -> ReplayBuf
     buf.rewards.copy_(torch.rand(size, m, generator=gen))
     buf.terminated.copy_((torch.rand(size, generator=gen) < 0.01).float())
     buf.size = size
+    return buf
+
+
+def played_buffer(env: VecEnv, steps: int, seed: int = 0) -> ReplayBuffer:
+    """A buffer of ``steps`` batched steps of uniform random play in ``env`` (real
+    observations, no critic states), holding ``steps * env.num_envs`` transitions."""
+    spec = AgentSpec.of(env)
+    buf = ReplayBuffer(steps * env.num_envs, spec.num_agents, spec.obs_dim, spec.act_dim, None)
+    obs, _ = env.reset(seed=seed)
+    rng = np.random.default_rng(seed)
+    for _ in range(steps):
+        a = rng.uniform(-1, 1, (env.num_envs, spec.num_agents, spec.act_dim))
+        nxt, r, term, _, infos = env.step(a)
+        buf.add(obs, a, r, infos["final_observation"], term)
+        obs = nxt
     return buf
 
 

@@ -13,9 +13,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from mcec.config import ConfigError, EnvConfig, apply_overrides, build, load_env_config
+from mcec.config import ConfigError, EnvConfig, apply_overrides, build, flatten, load_env_config
 from mcec.experiments.spec import EvalSpec, RunSpec, SweepSpec, learned_methods
-from mcec.experiments.yamlio import flatten, load_strict_yaml
+from mcec.experiments.yamlio import load_strict_yaml
 
 TRAIN_PREFIX = "train."
 CONTROLLER_PREFIX = "controller."

@@ -14,9 +14,6 @@ from typing import Any
 import yaml
 
 from mcec.config import ConfigError
-from mcec.config.loader import flatten
-
-__all__ = ["flatten", "load_strict_yaml"]
 
 _FLOAT_WITHOUT_DOT = re.compile(r"^[-+]?\d+[eE][-+]?\d+$")
 

@@ -16,9 +16,8 @@ from typing import Any
 import pandas as pd
 import yaml
 
-from mcec.config import ConfigError
+from mcec.config import ConfigError, flatten
 from mcec.experiments.results import load_results
-from mcec.experiments.yamlio import flatten
 from mcec.report import style
 from mcec.report.data import Group, grid_manifests, paper_groups
 from mcec.report.document import Block, Code, Heading, Image, Para, Table, to_markdown
