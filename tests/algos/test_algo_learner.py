@@ -144,6 +144,25 @@ def test_matd3_delays_the_actor() -> None:
     assert ["actor_loss" in o for o in outs] == [False, True, False, True]
 
 
+@pytest.mark.parametrize("algo", ["maddpg", "matd3"])
+def test_critic_warmup_holds_the_actors_and_moves_the_critic_targets(algo: str) -> None:
+    lr = learner(cfg(algo=algo, critic_warmup_updates=3))
+    gen = torch.Generator().manual_seed(3)
+    actor0 = {k: v.clone() for k, v in lr.actor.state_dict().items()}
+    target0 = {k: v.clone() for k, v in lr.actor_target.state_dict().items()}
+    critic_t0 = {k: v.clone() for k, v in lr.critic_target.state_dict().items()}
+    outs = [lr.update(random_batch(SPEC, 16, gen)) for _ in range(3)]
+    assert not any("actor_loss" in o for o in outs)
+    for now, before in ((lr.actor, actor0), (lr.actor_target, target0)):
+        assert all(torch.equal(v, before[k]) for k, v in now.state_dict().items())
+    assert all(not torch.equal(v, critic_t0[k]) for k, v in lr.critic_target.state_dict().items())
+    # after the warm-up the schedule is the usual one, counted from the first update
+    outs = [lr.update(random_batch(SPEC, 16, gen)) for _ in range(2)]
+    expect = [True, True] if algo == "maddpg" else [True, False]
+    assert ["actor_loss" in o for o in outs] == expect
+    assert any(not torch.equal(v, actor0[k]) for k, v in lr.actor.state_dict().items())
+
+
 def test_per_network_clipping_equals_clip_grad_norm() -> None:
     gen = torch.Generator().manual_seed(4)
     net = StackedMLP(3, 5, (8,), 2, "relu", 1.0, gen)

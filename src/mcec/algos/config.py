@@ -179,6 +179,31 @@ class TrainConfig(_Frozen):
         "heuristic's actions, so this pulls the actors toward it where the critic is unsure. "
         "null: eq. 24 alone."
     )
+    pointer_gradient: Literal["deterministic", "expected"] = Field(
+        "deterministic", description="How the pointer head's actor learns. deterministic: eq. "
+        "24, the critic's action-gradient at mu_j(o_j), which with the straight-through pointer "
+        "is a linearisation of Q_j around the chosen node's command. expected: ascend sum_i "
+        "softmax_i Q_j(o, reach_i, a_-j), the critic evaluated at every node's command, the "
+        "expected policy gradient over the nodes (Ciosek & Whiteson 2018), so the actor compares "
+        "the values of the moves it can make rather than extrapolating a gradient to far ones. "
+        "Needs features.kind: set, the pointer head and set critics."
+    )
+    cql_alpha: float = Field(
+        0.0, ge=0, description="Conservative critics over the nodes (CQL(H), Kumar et al. 2020, "
+        "for a discrete choice): the critic loss adds alpha (logsumexp_i Q_j(o, c_i, a_-j) - "
+        "Q_j(o, a)) over the commands c_i toward every live node, the other action components "
+        "the buffer's. It pushes down the values of moves the buffer does not hold, which a "
+        "trained critic otherwise ranks above charging (scripts/probe_critic.py). Needs "
+        "features.kind: set, the pointer head with pointer_mode: straight_through and set "
+        "critics; 0 disables it."
+    )
+    critic_warmup_updates: int = Field(
+        0, ge=0, description="Updates at the start of learning that train the critics (and "
+        "soft-update their targets) without moving the actors. A fresh critic's action-gradients "
+        "are noise; with a good initial actor (the pointer prior) or a heuristic's buffer, the "
+        "actor would follow that noise away from where it started before the critic has "
+        "learned anything."
+    )
     policy_delay: int = Field(2, ge=1, description="matd3: critic updates per actor update.")
     target_noise: float = Field(0.2, ge=0, description="matd3: std of target smoothing noise.")
     target_noise_clip: float = Field(0.5, ge=0, description="matd3: clip of that noise.")
@@ -269,6 +294,16 @@ class TrainConfig(_Frozen):
                                  or self.guided_envs >= self.num_envs):
             raise ValueError("guided_envs: needs a warmup_controller and must be below num_envs "
                              "(some envs must play the actors)")
+        pointer_set = self.set_critics and self.network.actor_head == "pointer"
+        if self.pointer_gradient == "expected" and not pointer_set:
+            raise ValueError("pointer_gradient: expected needs features.kind: set with "
+                             "critic_view: same and critic features, and network.actor_head: "
+                             "pointer (it evaluates the set critic at every node's command)")
+        if self.cql_alpha > 0 and not (
+                pointer_set and self.network.pointer_mode == "straight_through"):
+            raise ValueError("cql_alpha: needs features.kind: set with critic_view: same and "
+                             "critic features, and network.actor_head: pointer with "
+                             "pointer_mode: straight_through (its actions are node commands)")
         need = max(self.batch_size, self.warmup_steps, self.num_envs)
         if self.buffer_size < need:
             raise ValueError(

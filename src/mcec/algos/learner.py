@@ -23,6 +23,7 @@ from mcec.algos.buffer import Batch
 from mcec.algos.config import TrainConfig
 from mcec.algos.features import NodeFeatures
 from mcec.algos.models import AnyActor, make_actor, make_critic
+from mcec.algos.set_networks import SetActor, SetCritic, node_commands
 from mcec.algos.spec import AgentSpec
 
 
@@ -179,7 +180,8 @@ class Learner:
     # ------------------------------------------------------------------ update
     def update(self, batch: Batch) -> dict[str, Tensor]:
         """One gradient step of every critic (eqs. 21-22) and, every ``actor_delay`` steps, of
-        every actor (eq. 24) followed by the soft target update (eq. 15).
+        every actor (eq. 24) followed by the soft target update (eq. 15). During the first
+        ``critic_warmup_updates`` steps only the critics and their targets move.
 
         Returns detached scalar tensors (no host sync): losses, mean Q and target.
         """
@@ -188,6 +190,10 @@ class Learner:
         q = self.critic(*self.critic_input(batch.obs, batch.actions, batch.state))  # (K, M, W)
         # Eq. 21 per agent and head; summed so each network's gradient is its own loss's.
         critic_loss = (q - z).pow(2).mean(dim=-1).sum()
+        cql = None
+        if cfg.cql_alpha > 0:
+            cql = self._conservative(batch, q)
+            critic_loss = critic_loss + cfg.cql_alpha * cql
         self.critic_opt.zero_grad(set_to_none=True)
         critic_loss.backward()
         if cfg.grad_clip_norm is not None:
@@ -195,8 +201,12 @@ class Learner:
         _adam_step(self.critic_opt)
         out = {"critic_loss": critic_loss.detach() / q.shape[1], "q": q[0].detach().mean(),
                "q_target": z.mean()}
+        if cql is not None:
+            out["cql_gap"] = cql.detach() / (q.shape[0] * q.shape[1])
         self.num_updates += 1
-        if self.num_updates % cfg.actor_delay == 0:
+        if self.num_updates <= cfg.critic_warmup_updates:
+            self.soft_update(actors=False)
+        elif self.num_updates % cfg.actor_delay == 0:
             out["actor_loss"] = self._actor_step(batch)
             self.soft_update()
         return out
@@ -222,8 +232,12 @@ class Learner:
         critic_params = self._params(self.critic)
         for p in critic_params:  # the actor loss must not build critic weight grads
             p.requires_grad_(False)
-        mu, pre = self.actor.act_and_pre(batch.obs)
-        q_pi = self.critic(*self.actor_critic_input(batch.obs, batch.actions, mu, batch.state))[0]
+        if cfg.pointer_gradient == "expected":
+            q_pi, mu, pre = self._expected_q(batch)
+        else:
+            mu, pre = self.actor.act_and_pre(batch.obs)
+            q_pi = self.critic(*self.actor_critic_input(batch.obs, batch.actions, mu,
+                                                        batch.state))[0]
         # Eq. 24: ascend Q_j along a_{u_j} = mu_j(o_j); the regularizer keeps tanh (or the
         # pointer's softmax) unsaturated.
         q_term = q_pi.mean(dim=-1)  # (M,)
@@ -243,12 +257,41 @@ class Learner:
             p.requires_grad_(True)
         return loss.detach() / q_pi.shape[0]
 
+    def _conservative(self, batch: Batch, q: Tensor) -> Tensor:
+        """``cql_alpha``'s term, summed over heads and agents: mean over the batch of
+        logsumexp_i Q_j(o, c_i, a_-j) over the live nodes' commands c_i, minus Q_j(o, a), with
+        ``q`` (K, M, W) the values of the buffer's actions."""
+        assert isinstance(self.actor, SetActor) and isinstance(self.critic, SetCritic)
+        reach, dead = node_commands(self.actor.features, batch.obs, self.actor.hover)
+        rest = batch.actions[..., None, 2:].expand(-1, -1, reach.shape[2], -1)
+        cand = torch.cat([reach, rest], dim=-1)  # (M, W, N, A)
+        x, mixed = self.actor_critic_input(batch.obs, batch.actions, batch.actions, batch.state)
+        qc = self.critic(x, mixed, own_candidates=cand)  # (K, M, W, N)
+        lse = torch.logsumexp(qc.masked_fill(dead, float("-inf")), dim=-1)
+        live = ~dead.all(dim=-1)  # a network with every node dead has no choice to penalise
+        return torch.where(live, lse - q, torch.zeros_like(q)).mean(dim=-1).sum()
+
+    def _expected_q(self, batch: Batch) -> tuple[Tensor, Tensor, Tensor]:
+        """``pointer_gradient: expected``: sum_i softmax_i Q_j(o, c_i, a_-j) over the commands
+        c_i toward every node (M, W), with the actions and pre-activations (M, W, .). The
+        gradient reaches the logits through the softmax (w_i (Q_i - sum_k w_k Q_k), the values
+        of the actual moves) and the tanh components through every c_i."""
+        assert isinstance(self.actor, SetActor) and isinstance(self.critic, SetCritic)
+        mu, pre, logits, cand = self.actor.candidates(batch.obs)
+        w = torch.softmax(logits, dim=-1)
+        x, mixed = self.actor_critic_input(batch.obs, batch.actions, mu.detach(), batch.state)
+        q = self.critic(x, mixed, own_candidates=cand)[0]  # (M, W, N)
+        return (w * q).sum(dim=-1), mu, pre
+
     @torch.no_grad()
-    def soft_update(self) -> None:
-        """Eq. (15): theta' <- tau theta + (1 - tau) theta' for every actor and critic."""
-        targets: list[Tensor] = [*self._params(self.actor_target),
-                                 *self._params(self.critic_target)]
-        online: list[Tensor] = [*self._params(self.actor), *self._params(self.critic)]
+    def soft_update(self, actors: bool = True) -> None:
+        """Eq. (15): theta' <- tau theta + (1 - tau) theta' for every critic and, unless
+        ``actors`` is false, every actor."""
+        targets: list[Tensor] = [*self._params(self.critic_target)]
+        online: list[Tensor] = [*self._params(self.critic)]
+        if actors:
+            targets += self._params(self.actor_target)
+            online += self._params(self.actor)
         torch._foreach_lerp_(targets, online, self.cfg.tau)
 
     def _params(self, net: nn.Module) -> list[nn.Parameter]:

@@ -44,6 +44,14 @@ def pool(tokens: Tensor) -> Tensor:
     return torch.cat([tokens.mean(dim=-2), tokens.amax(dim=-2)], dim=-1)
 
 
+def node_commands(features: NodeFeatures, obs: Tensor, hover: float) -> tuple[Tensor, Tensor]:
+    """Every node's command as the straight-through pointer emits it: (M, B, obs_dim) -> the
+    (pre-imaged) reach commands (M, B, N, 2) and the dead-node mask (M, B, N)."""
+    _, nodes, _ = features.set_view(obs)
+    return (preimage_rows(nodes[..., 0:2], hover),
+            nodes[..., SET_NODE_FEATURES.index("dead")] > 0)
+
+
 class SetEncoder(nn.Module):
     """G stacked token encoders: tokens (G, R, S, F) and a per-row context (G, R, C) ->
     embeddings (G, R, S, d), ``d = widths[-1]``, activation after every layer.
@@ -135,6 +143,23 @@ class SetActor(nn.Module):
     def act_and_pre(self, obs: Tensor) -> tuple[Tensor, Tensor]:
         """(M, B, obs_dim) -> actions (M, B, A) and pre-activations (M, B, N + A - 2) for the
         pointer head, (M, B, A) for mlp."""
+        a, pre, _, _ = self._heads(obs, candidates=False)
+        return a, pre
+
+    def candidates(self, obs: Tensor) -> tuple[Tensor, Tensor, Tensor, Tensor]:
+        """The pointer's choices, for ``pointer_gradient: expected``: actions
+        (M, B, A), pre-activations as :meth:`act_and_pre`, the pointer's masked logits over
+        its temperature (M, B, N), whose softmax weighs the nodes even with
+        ``straight_through``, and every node's command (M, B, N, A): its (pre-imaged) reach
+        command with the actor's own tanh components."""
+        if self.head != "pointer":
+            raise ValueError("candidates: only the pointer head chooses among nodes")
+        a, pre, logits, cand = self._heads(obs, candidates=True)
+        assert logits is not None and cand is not None
+        return a, pre, logits, cand
+
+    def _heads(self, obs: Tensor, *, candidates: bool
+               ) -> tuple[Tensor, Tensor, Tensor | None, Tensor | None]:
         m, b = obs.shape[0], obs.shape[1]
         own, nodes, team = self.features.set_view(obs.reshape(1, m * b, -1))
         e = self.nodes(nodes, own)  # (1, R, N, d)
@@ -142,7 +167,7 @@ class SetActor(nn.Module):
         c = self.ctx(ctx.unsqueeze(2)).squeeze(2)  # (1, R, c)
         u_out = self.out(c)
         if self.head == "mlp":
-            return torch.tanh(u_out).view(m, b, -1), u_out.view(m, b, -1)
+            return torch.tanh(u_out).view(m, b, -1), u_out.view(m, b, -1), None, None
         n = e.shape[2]
         k = self.key(e.reshape(1, -1, e.shape[-1])).view(1, m * b, n, -1)
         logits = self.score(self.act(k + self.query(c).unsqueeze(2)).reshape(1, m * b * n, -1))
@@ -154,8 +179,13 @@ class SetActor(nn.Module):
         if self.straight_through:
             reach = preimage_rows(reach, self.hover)
         xy = (w.unsqueeze(-1) * reach).sum(dim=-2)
-        a = torch.cat([xy, torch.tanh(u_out)], dim=-1)
-        return a.view(m, b, -1), torch.cat([logits, u_out], dim=-1).view(m, b, -1)
+        rest = torch.tanh(u_out)
+        a = torch.cat([xy, rest], dim=-1).view(m, b, -1)
+        pre = torch.cat([logits, u_out], dim=-1).view(m, b, -1)
+        if not candidates:
+            return a, pre, None, None
+        cand = torch.cat([reach, rest.unsqueeze(2).expand(-1, -1, n, -1)], dim=-1)
+        return a, pre, (masked / self.temperature).view(m, b, n), cand.view(m, b, n, -1)
 
     def forward(self, obs: Tensor) -> Tensor:
         return self.act_and_pre(obs)[0]
@@ -210,7 +240,10 @@ class SetCritic(nn.Module):
         mate_a = torch.gather(acts, 2, idx.view(m, 1, -1, 1).expand(m, b, -1, self.a))
         return torch.cat([mate_xy - xy.unsqueeze(2), mate_bat, mate_a], dim=-1)
 
-    def forward(self, x: Tensor, a: Tensor) -> Tensor:
+    def forward(self, x: Tensor, a: Tensor, own_candidates: Tensor | None = None) -> Tensor:
+        """(K, M, B) values; with ``own_candidates`` (M, B, C, A), agent j's own action is
+        replaced by each of its C candidates (the teammates' actions stay as in ``a``) and the
+        values are (K, M, B, C). The node encoding is computed once for all candidates."""
         m, k = self.m, self.k
         if self.scope == "joint":
             b = x.shape[0]
@@ -231,6 +264,12 @@ class SetCritic(nn.Module):
 
         g = pool(self.nodes(nodes.reshape(1, r, *nodes.shape[2:]), own.reshape(1, r, -1)))
         t = self.team(rows(team))
-        own_sa = torch.cat([own, own_a], dim=-1)
-        q = self.q(torch.cat([rows(own_sa), g.expand(k, -1, -1), pool(t)], dim=-1))  # (K, R, 1)
-        return q.view(k, m, b)
+        if own_candidates is None:
+            own_sa = torch.cat([own, own_a], dim=-1)
+            q = self.q(torch.cat([rows(own_sa), g.expand(k, -1, -1), pool(t)], dim=-1))
+            return q.view(k, m, b)  # q was (K, R, 1)
+        c = own_candidates.shape[2]
+        own_sa = torch.cat([own.unsqueeze(2).expand(-1, -1, c, -1), own_candidates], dim=-1)
+        shared = torch.cat([g.expand(k, -1, -1), pool(t)], dim=-1).unsqueeze(2)  # (K, R, 1, F)
+        inp = torch.cat([rows(own_sa), shared.expand(-1, -1, c, -1)], dim=-1)
+        return self.q(inp.reshape(k, r * c, -1)).view(k, m, b, c)

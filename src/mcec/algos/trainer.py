@@ -47,7 +47,7 @@ from mcec.config import EnvConfig
 from mcec.policies.base import Policy
 
 EnvFactory = Callable[[int], VecEnv]
-STAT_KEYS = ("critic_loss", "actor_loss", "q", "q_target")
+STAT_KEYS = ("critic_loss", "actor_loss", "q", "q_target", "cql_gap")
 """Learner statistics logged per round (means over the round's updates)."""
 
 
