@@ -8,6 +8,8 @@ networks' and the fifth round's hover shares came from it:
         --set hover_deadzone=0.0                              # no dead-zone (and no pre-image)
     .venv/bin/python scripts/probe_actor.py --checkpoint RUN/checkpoints/best.pt \\
         --checkpoint RUN/checkpoints/ckpt-00000200.pt --seeds 4
+    .venv/bin/python scripts/probe_actor.py --config configs/train/matd3-set.yaml \\
+        --prior-weight energy=-2 --train-seeds 200 --seeds 6   # a re-weighted prior (sixth round)
 
 Validation seeds (mcec.evaluation.VALIDATION_START on), never the test seeds.
 """
@@ -21,8 +23,10 @@ import numpy as np
 import torch
 
 from mcec.algos.checkpoint import load_checkpoint
+from mcec.algos.features import SET_NODE_FEATURES
 from mcec.algos.models import make_actor
 from mcec.algos.policy import LearnedPolicy, actor_from_payload
+from mcec.algos.set_networks import SetActor
 from mcec.algos.spec import AgentSpec
 from mcec.algos.trainer import make_features
 from mcec.commands.train import resolve_configs
@@ -53,13 +57,29 @@ def main() -> None:
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
     p.add_argument("--checkpoint", action="append", default=[], type=Path)
     p.add_argument("--seeds", type=int, default=8)
+    p.add_argument("--prior-weight", action="append", default=[], metavar="FEATURE=W",
+                   help="set the untrained set actor's pointer-prior weight on a node feature "
+                   "(mcec.algos.features.SET_NODE_FEATURES), e.g. energy=-2")
+    p.add_argument("--train-seeds", type=int, default=0, metavar="FIRST",
+                   help="play training seeds FIRST, FIRST+1, ... instead of validation seeds "
+                   "(for tuning)")
     args = p.parse_args()
-    seeds = eval_seeds(args.seeds, start=VALIDATION_START)
+    seeds = (list(range(args.train_seeds, args.train_seeds + args.seeds)) if args.train_seeds
+             else eval_seeds(args.seeds, start=VALIDATION_START))
     if args.config:
         cfg, env_cfg = resolve_configs(args.config, parse_overrides(args.set), {})
         spec = AgentSpec.of(BSSNVecEnv(env_cfg, 1))
         actor = make_actor(cfg, spec, make_features(cfg, env_cfg),
                            torch.Generator().manual_seed(cfg.seed))
+        for item in args.prior_weight:
+            name, _, value = item.partition("=")
+            if not isinstance(actor, SetActor) or actor.head != "pointer":
+                raise SystemExit("--prior-weight: needs features.kind: set and the pointer head")
+            if name not in SET_NODE_FEATURES:
+                raise SystemExit(f"--prior-weight: unknown node feature {name!r}; one of "
+                                 f"{', '.join(SET_NODE_FEATURES)}")
+            with torch.no_grad():
+                actor.prior.weight[0, SET_NODE_FEATURES.index(name), 0] = float(value)
         pol = LearnedPolicy(actor, "untrained", spec.obs_dim, spec.num_agents, env_cfg,
                             hover=cfg.hover_deadzone)
         print("untrained", probe(pol, env_cfg, seeds))

@@ -9,10 +9,11 @@ from test_algo_set_networks import SET, _critic, _env, _learner, _random_obs
 
 from mcec.algos import NetworkConfig, TrainConfig
 from mcec.algos.buffer import Batch
-from mcec.algos.features import SET_NODE_FEATURES, NodeFeatures
+from mcec.algos.features import SET_NODE_FEATURES, NodeFeatures, preimage_rows
 from mcec.algos.learner import Learner
-from mcec.algos.set_networks import SetActor
+from mcec.algos.set_networks import SetActor, SetCritic
 from mcec.bench.train import played_buffer
+from mcec.config import EnvConfig
 from mcec.envs.vector import BSSNVecEnv
 
 POINTER = NetworkConfig(actor_hidden=(8,), critic_hidden=(8,), actor_head="pointer",
@@ -23,14 +24,21 @@ def _joint(x: torch.Tensor) -> torch.Tensor:
     return x.transpose(0, 1).reshape(x.shape[1], -1)
 
 
+def _readout_critic(cfg: EnvConfig, scope: str) -> SetCritic:
+    return SetCritic(3, NodeFeatures.for_env(cfg, 0, 0), 3, (16,), (8,), heads=2, scope=scope,
+                     activation="relu", final_init=0.5,
+                     generator=torch.Generator().manual_seed(3), readout_scale=0.05, hover=0.1)
+
+
+@pytest.mark.parametrize("readout", [False, True])
 @pytest.mark.parametrize("scope", ["joint", "local"])
-def test_candidate_values_equal_one_critic_call_per_candidate(scope: str) -> None:
+def test_candidate_values_equal_one_critic_call_per_candidate(scope: str, readout: bool) -> None:
     cfg = _env(n=5, m=3)
     obs = _random_obs(cfg, 3, 4, seed=2)  # (M, B, D)
     gen = torch.Generator().manual_seed(1)
     acts = torch.rand(3, 4, 3, generator=gen) * 2 - 1
     cand = torch.rand(3, 4, 6, 3, generator=gen) * 2 - 1  # (M, B, C, A)
-    critic = _critic(cfg, scope, 3)
+    critic = _readout_critic(cfg, scope) if readout else _critic(cfg, scope, 3)
     if scope == "joint":
         x, a = _joint(obs), _joint(acts)[None].expand(3, -1, -1)  # eq. 24's per-agent copies
     else:
@@ -175,3 +183,29 @@ def test_conservative_critics_need_the_straight_through_set_pointer() -> None:
         TrainConfig(features=SET, network=NetworkConfig(actor_head="pointer"), cql_alpha=1.0)
     with pytest.raises(ValueError, match="cql_alpha"):
         TrainConfig(features={"kind": "egocentric"}, network=POINTER, cql_alpha=1.0)
+
+
+def test_target_readout_is_the_embedding_of_the_node_the_command_flies_to() -> None:
+    cfg = _env(n=5, m=3)
+    obs = _random_obs(cfg, 3, 4, seed=2)
+    critic = _readout_critic(cfg, "local")
+    own, nodes, _ = critic.features.set_view(obs)
+    e = critic.nodes(nodes.reshape(1, 12, 5, -1), own.reshape(1, 12, -1)).view(3, 4, 5, -1)
+    cmd = preimage_rows(nodes[..., 0:2], 0.1)  # (M, B, N, 2)
+    live = nodes[..., SET_NODE_FEATURES.index("dead")] == 0
+    acts = torch.cat([cmd, torch.zeros(3, 4, 5, 1)], dim=-1)  # every node's command
+    got = critic._target(nodes, e, acts)  # (M, B, C = N, d)
+    gaps = (cmd[..., :, None, :] - cmd[..., None, :, :]).norm(dim=-1)  # (M, B, N, N)
+    gaps = gaps + torch.eye(5) * 10  # a node's own command is not a rival
+    # where a live node's command is at least 0.3 from every other live node's, it alone is read
+    rivals = torch.where(live[..., None, :], gaps, torch.full_like(gaps, 10.0))
+    alone = live & (rivals.min(dim=-1).values > 0.3)
+    assert alone.sum() >= 10
+    torch.testing.assert_close(got[alone], e[alone], atol=1e-6, rtol=0)
+
+
+def test_target_readout_needs_set_critics() -> None:
+    with pytest.raises(ValueError, match="critic_readout"):
+        TrainConfig(features={"kind": "set", "critic_view": "egocentric"},
+                    network=NetworkConfig(critic_readout="target"))
+    TrainConfig(features=SET, network=NetworkConfig(critic_readout="target"))

@@ -74,6 +74,17 @@ class NetworkConfig(_Frozen):
         "token has 10 features, and every update encodes M x batch x N tokens (30,720 for the "
         "paper preset), so the encoder's width sets the update's cost."
     )
+    critic_readout: Literal["pool", "target"] = Field(
+        "pool", description="Set critics: what the value reads of the nodes. pool: the mean and "
+        "maximum of the node embeddings, the same for every action. target: also the "
+        "embedding of the node the action flies to, sum_i softmax_i(-||a_xy - c_i||^2 / s^2) "
+        "e_i over the nodes' commands c_i (s = critic_readout_scale): with pooling alone the "
+        "critic cannot tell which node a command goes to, and so not what that node needs."
+    )
+    critic_readout_scale: float = Field(
+        0.05, gt=0, description="s of critic_readout: target, in action units. Commands toward "
+        "two far nodes 10 degrees apart differ by 0.17; exploration noise is 0.05-0.1."
+    )
 
     @model_validator(mode="after")
     def _widths(self) -> NetworkConfig:
@@ -294,6 +305,9 @@ class TrainConfig(_Frozen):
                                  or self.guided_envs >= self.num_envs):
             raise ValueError("guided_envs: needs a warmup_controller and must be below num_envs "
                              "(some envs must play the actors)")
+        if self.network.critic_readout == "target" and not self.set_critics:
+            raise ValueError("network.critic_readout: target needs set critics (features.kind: "
+                             "set, critic_view: same, critic features)")
         pointer_set = self.set_critics and self.network.actor_head == "pointer"
         if self.pointer_gradient == "expected" and not pointer_set:
             raise ValueError("pointer_gradient: expected needs features.kind: set with "

@@ -48,7 +48,10 @@ def make_critic(cfg: TrainConfig, spec: AgentSpec, features: NodeFeatures | None
         assert features is not None
         return SetCritic(m, features, a, net.critic_hidden, net.set_embed, heads=heads,
                          scope=cfg.critic_scope, activation=net.activation,
-                         final_init=net.final_layer_init, generator=generator)
+                         final_init=net.final_layer_init, generator=generator,
+                         readout_scale=(net.critic_readout_scale
+                                        if net.critic_readout == "target" else None),
+                         hover=cfg.hover_deadzone)
     obs_in = features.out_dim if features is not None else spec.obs_dim
     if cfg.critic_scope == "local":
         x_dim, a_dim = obs_in, a

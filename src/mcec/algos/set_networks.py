@@ -211,18 +211,19 @@ class SetCritic(nn.Module):
 
     def __init__(self, num_agents: int, features: NodeFeatures, act_dim: int,
                  hidden: Sequence[int], embed: Sequence[int], *, heads: int, scope: str,
-                 activation: str, final_init: float, generator: torch.Generator) -> None:
+                 activation: str, final_init: float, generator: torch.Generator,
+                 readout_scale: float | None = None, hover: float = 0.0) -> None:
         super().__init__()
         if scope not in ("joint", "local"):
             raise ValueError(f"unknown critic scope {scope!r}")
         self.m, self.k, self.a, self.scope = num_agents, heads, act_dim, scope
-        self.features = features
+        self.features, self.readout_scale, self.hover = features, readout_scale, hover
         self.nodes = SetEncoder(1, len(SET_NODE_FEATURES), OWN, embed, activation, generator)
         team_in = 3 + act_dim if scope == "joint" else len(TEAM_FEATURES)
         self.team = SetEncoder(heads, team_in, 0, embed, activation, generator)
         d = self.nodes.out_dim
-        self.q = StackedMLP(heads, OWN + act_dim + 4 * d, hidden, 1, activation, final_init,
-                            generator)
+        q_in = OWN + act_dim + 4 * d + (d if readout_scale is not None else 0)
+        self.q = StackedMLP(heads, q_in, hidden, 1, activation, final_init, generator)
         others = [[k for k in range(num_agents) if k != j] for j in range(num_agents)]
         self.register_buffer("others", torch.tensor(others, dtype=torch.long).view(
             num_agents, num_agents - 1), persistent=False)
@@ -262,14 +263,26 @@ class SetCritic(nn.Module):
         def rows(t: Tensor) -> Tensor:  # (M, B, ...) -> (K, R, ...), shared by the K heads
             return t.reshape(1, r, *t.shape[2:]).expand(k, *([-1] * (t.dim() - 1)))
 
-        g = pool(self.nodes(nodes.reshape(1, r, *nodes.shape[2:]), own.reshape(1, r, -1)))
-        t = self.team(rows(team))
-        if own_candidates is None:
-            own_sa = torch.cat([own, own_a], dim=-1)
-            q = self.q(torch.cat([rows(own_sa), g.expand(k, -1, -1), pool(t)], dim=-1))
-            return q.view(k, m, b)  # q was (K, R, 1)
-        c = own_candidates.shape[2]
-        own_sa = torch.cat([own.unsqueeze(2).expand(-1, -1, c, -1), own_candidates], dim=-1)
-        shared = torch.cat([g.expand(k, -1, -1), pool(t)], dim=-1).unsqueeze(2)  # (K, R, 1, F)
-        inp = torch.cat([rows(own_sa), shared.expand(-1, -1, c, -1)], dim=-1)
-        return self.q(inp.reshape(k, r * c, -1)).view(k, m, b, c)
+        e = self.nodes(nodes.reshape(1, r, *nodes.shape[2:]), own.reshape(1, r, -1))
+        g, t = pool(e), self.team(rows(team))
+        acts = own_a.unsqueeze(2) if own_candidates is None else own_candidates  # (M, B, C, A)
+        c = acts.shape[2]
+        own_sa = torch.cat([own.unsqueeze(2).expand(-1, -1, c, -1), acts], dim=-1)
+        parts = [rows(own_sa), torch.cat([g.expand(k, -1, -1), pool(t)], dim=-1)
+                 .unsqueeze(2).expand(-1, -1, c, -1)]
+        if self.readout_scale is not None:
+            parts.append(rows(self._target(nodes, e.view(m, b, *e.shape[2:]), acts)))
+        q = self.q(torch.cat(parts, dim=-1).reshape(k, r * c, -1))
+        return q.view(k, m, b) if own_candidates is None else q.view(k, m, b, c)
+
+    def _target(self, nodes: Tensor, e: Tensor, acts: Tensor) -> Tensor:
+        """The embedding of the node each action flies to, (M, B, C, d): nodes (M, B, N, F),
+        their embeddings e (M, B, N, d), actions (M, B, C, A); softmax weights over the live
+        nodes by the squared distance of the action's horizontal part to each node's command
+        (the straight-through pointer's pre-imaged reach command)."""
+        assert self.readout_scale is not None
+        cmd = preimage_rows(nodes[..., 0:2], self.hover)  # (M, B, N, 2)
+        d2 = (acts[..., None, :2] - cmd[..., None, :, :]).pow(2).sum(dim=-1)  # (M, B, C, N)
+        dead = nodes[..., None, :, SET_NODE_FEATURES.index("dead")] * DEAD_LOGIT
+        w = torch.softmax(-d2 / self.readout_scale ** 2 - dead, dim=-1)
+        return w @ e  # zeros for N = 0
