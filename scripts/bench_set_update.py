@@ -1,6 +1,7 @@
 """Update cost of the set networks (features.kind: set) against the fixed-length networks over
 the egocentric 4 + 4 listed nodes, both with the pointer head, measured in turns in one run
-(mcec.bench.timing.rates), on the paper preset at M = 3, batch 256, one torch thread.
+(mcec.bench.timing.rates), on the paper preset at M = 3, batch 256, one torch thread; and the
+set update with each of the sixth round's options (docs/training.md) against it.
 
     .venv/bin/python scripts/bench_set_update.py [--seconds 3]
 
@@ -49,12 +50,27 @@ def main() -> None:
             learner = Learner(cfg, spec, torch.Generator().manual_seed(1),
                               features=make_features(cfg, env_cfg))
             fns[f"{algo}, {name}"] = (lambda lr=learner: lr.update(batch))
+    st = {"actor_head": "pointer", "pointer_mode": "straight_through"}
+    options: dict[str, dict[str, object]] = {  # the sixth round's options, MADDPG only
+        "set, straight-through": {},
+        "set, pointer_gradient expected": {"pointer_gradient": "expected"},
+        "set, cql_alpha": {"cql_alpha": 0.1},
+        "set, critic_readout target": {"network": {**st, "critic_readout": "target"}},
+    }
+    for name, opt in options.items():
+        cfg = TrainConfig.model_validate({"algo": "maddpg", "network": st,
+                                          "features": {"kind": "set"}, **opt})
+        learner = Learner(cfg, spec, torch.Generator().manual_seed(1),
+                          features=make_features(cfg, env_cfg))
+        fns[f"maddpg, {name}"] = (lambda lr=learner: lr.update(batch))
     got = rates(fns, args.seconds)
-    print("| learner | updates/s | relative to egocentric |")
-    print("| --- | ---: | ---: |")
+    print("| learner | updates/s | relative to egocentric | relative to set, straight-through |")
+    print("| --- | ---: | ---: | ---: |")
     for key, r in got.items():
         base = got[f"{key.split(',')[0]}, egocentric"]
-        print(f"| {key} | {r:.1f} | {r / base:.2f} |")
+        st_rel = (f"{r / got['maddpg, set, straight-through']:.2f}"
+                  if key.removeprefix("maddpg, ") in options else "")
+        print(f"| {key} | {r:.1f} | {r / base:.2f} | {st_rel} |")
 
 
 if __name__ == "__main__":
