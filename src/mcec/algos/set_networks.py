@@ -160,6 +160,8 @@ class SetActor(nn.Module):
 
     def _heads(self, obs: Tensor, *, candidates: bool
                ) -> tuple[Tensor, Tensor, Tensor | None, Tensor | None]:
+        """Actions and pre-activations; with ``candidates`` also the pointer's scaled logits
+        and every node's command (see :meth:`candidates`)."""
         m, b = obs.shape[0], obs.shape[1]
         own, nodes, team = self.features.set_view(obs.reshape(1, m * b, -1))
         e = self.nodes(nodes, own)  # (1, R, N, d)
@@ -207,6 +209,10 @@ class SetCritic(nn.Module):
       observation and action: the centralized critic of eq. (20), with j's own view of the nodes.
     - ``scope="local"`` (IDDPG): x (M, B, obs_dim), a (M, B, A); teammate tokens are the
       offsets j observes (none without ``see_teammates``).
+
+    With ``readout_scale`` s (``network.critic_readout: target``) the MLP also reads the
+    embedding of the node j's action flies to (:meth:`_target`), so that a command's value can
+    depend on what its node needs; the pooled summary is the same for every command.
     """
 
     def __init__(self, num_agents: int, features: NodeFeatures, act_dim: int,
