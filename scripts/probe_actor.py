@@ -60,11 +60,12 @@ def main() -> None:
     p.add_argument("--prior-weight", action="append", default=[], metavar="FEATURE=W",
                    help="set the untrained set actor's pointer-prior weight on a node feature "
                    "(mcec.algos.features.SET_NODE_FEATURES), e.g. energy=-2")
-    p.add_argument("--train-seeds", type=int, default=0, metavar="FIRST",
+    p.add_argument("--train-seeds", type=int, default=None, metavar="FIRST",
                    help="play training seeds FIRST, FIRST+1, ... instead of validation seeds "
                    "(for tuning)")
     args = p.parse_args()
-    seeds = (list(range(args.train_seeds, args.train_seeds + args.seeds)) if args.train_seeds
+    first = args.train_seeds
+    seeds = (list(range(first, first + args.seeds)) if first is not None
              else eval_seeds(args.seeds, start=VALIDATION_START))
     if args.config:
         cfg, env_cfg = resolve_configs(args.config, parse_overrides(args.set), {})

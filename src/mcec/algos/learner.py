@@ -262,7 +262,7 @@ class Learner:
         logsumexp_i Q_j(o, c_i, a_-j) over the live nodes' commands c_i, minus Q_j(o, a), with
         ``q`` (K, M, W) the values of the buffer's actions."""
         assert isinstance(self.actor, SetActor) and isinstance(self.critic, SetCritic)
-        reach, dead = node_commands(self.actor.features, batch.obs, self.actor.hover)
+        reach, dead = node_commands(self.actor.features.set_view(batch.obs)[1], self.actor.hover)
         rest = batch.actions[..., None, 2:].expand(-1, -1, reach.shape[2], -1)
         cand = torch.cat([reach, rest], dim=-1)  # (M, W, N, A)
         x, mixed = self.actor_critic_input(batch.obs, batch.actions, batch.actions, batch.state)

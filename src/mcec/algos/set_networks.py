@@ -44,10 +44,10 @@ def pool(tokens: Tensor) -> Tensor:
     return torch.cat([tokens.mean(dim=-2), tokens.amax(dim=-2)], dim=-1)
 
 
-def node_commands(features: NodeFeatures, obs: Tensor, hover: float) -> tuple[Tensor, Tensor]:
-    """Every node's command as the straight-through pointer emits it: (M, B, obs_dim) -> the
-    (pre-imaged) reach commands (M, B, N, 2) and the dead-node mask (M, B, N)."""
-    _, nodes, _ = features.set_view(obs)
+def node_commands(nodes: Tensor, hover: float) -> tuple[Tensor, Tensor]:
+    """Every node's command as the straight-through pointer emits it: node tokens (..., N, F)
+    of :meth:`NodeFeatures.set_view` -> the (pre-imaged) reach commands (..., N, 2) and the
+    dead-node mask (..., N)."""
     return (preimage_rows(nodes[..., 0:2], hover),
             nodes[..., SET_NODE_FEATURES.index("dead")] > 0)
 
@@ -287,8 +287,9 @@ class SetCritic(nn.Module):
         nodes by the squared distance of the action's horizontal part to each node's command
         (the straight-through pointer's pre-imaged reach command)."""
         assert self.readout_scale is not None
-        cmd = preimage_rows(nodes[..., 0:2], self.hover)  # (M, B, N, 2)
+        cmd, dead = node_commands(nodes, self.hover)  # (M, B, N, 2), (M, B, N)
         d2 = (acts[..., None, :2] - cmd[..., None, :, :]).pow(2).sum(dim=-1)  # (M, B, C, N)
-        dead = nodes[..., None, :, SET_NODE_FEATURES.index("dead")] * DEAD_LOGIT
-        w = torch.softmax(-d2 / self.readout_scale ** 2 - dead, dim=-1)
+        # a finite penalty, not -inf: a network whose nodes are all dead still has a value
+        w = torch.softmax(-d2 / self.readout_scale ** 2 - DEAD_LOGIT * dead[..., None, :],
+                          dim=-1)
         return w @ e  # zeros for N = 0
