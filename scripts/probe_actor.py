@@ -86,7 +86,7 @@ def main() -> None:
         print("untrained", probe(pol, env_cfg, seeds))
     for ck in args.checkpoint:
         payload = load_checkpoint(ck)
-        actor, cfg, sp = actor_from_payload(payload)
+        actor, cfg, sp = actor_from_payload(payload, source=ck)
         env_cfg = EnvConfig.model_validate(payload["config"]["env"])
         pol = LearnedPolicy(actor, ck.name, sp["obs_shape"][0], sp["num_agents"], env_cfg,
                             hover=cfg.hover_deadzone)

@@ -105,3 +105,24 @@ def test_missing_checkpoint(tmp_path: Path) -> None:
     (tmp_path / "empty").mkdir()
     with pytest.raises(CheckpointError, match="no checkpoint"):
         resolve_checkpoint(tmp_path / "empty")
+
+
+def test_weights_that_do_not_fit_the_network_are_rejected_naming_the_file(
+        trained: Trainer) -> None:
+    """A checkpoint of another mcec version (here: one input of the actor's first layer less,
+    as a set view with one node feature less gives) fails with the file and the tensor named,
+    for evaluation and for resume, instead of torch's traceback."""
+    from mcec.algos import load_policy
+
+    ckpt = resolve_checkpoint(trained.run_dir)
+    payload = load_checkpoint(ckpt)
+    actor = payload["learner"]["actor"]
+    name = next(k for k, v in actor.items() if v.ndim == 3)  # a stacked weight (G, in, out)
+    actor[name] = actor[name][:, :-1]
+    payload["learner"]["actor_target"] = actor
+    bad = trained.run_dir / "checkpoints" / "ckpt-00000099.pt"
+    save_checkpoint(bad, payload)
+    with pytest.raises(CheckpointError, match=rf"{bad.name}: the actor weights do not fit.*{name}"):
+        load_policy(bad)
+    with pytest.raises(CheckpointError, match=rf"{bad.name}: the actor weights do not fit"):
+        Trainer.resume(bad)

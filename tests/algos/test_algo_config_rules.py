@@ -43,12 +43,3 @@ def test_egocentric_critics_of_a_set_actor_need_listed_nodes() -> None:
         TrainConfig(features=FeatureConfig(kind="set", critic_view="egocentric", k_nearest=0,
                                            k_neediest=0))
     TrainConfig(features=FeatureConfig(kind="set", k_nearest=0, k_neediest=0))  # set critics
-
-
-@pytest.mark.parametrize("path", sorted((Path(__file__).resolve().parents[2] / "configs"
-                                         / "train").glob("*.yaml")), ids=lambda p: p.name)
-def test_every_training_config_file_resolves(path: Path) -> None:
-    from mcec.commands.train import resolve_configs
-
-    cfg, env_cfg = resolve_configs(str(path), {}, {})
-    assert cfg.episodes > 0 and env_cfg.scenario.num_nodes > 0

@@ -209,3 +209,64 @@ def test_target_readout_needs_set_critics() -> None:
         TrainConfig(features={"kind": "set", "critic_view": "egocentric"},
                     network=NetworkConfig(critic_readout="target"))
     TrainConfig(features=SET, network=NetworkConfig(critic_readout="target"))
+
+
+@pytest.mark.parametrize("gradient", ["expected", "deterministic"])
+def test_prior_kl_is_zero_at_the_start_and_anchors_the_pointer(gradient: str) -> None:
+    """KL(pi || pi_0) against the frozen initial actor: 0 before any step, equal to the hand
+    formula after some, and with a large weight the actor's steps leave the pointer's softmax
+    closer to its start than without."""
+    env_cfg = _env(n=5, m=3)
+
+    def make(kl: float) -> Learner:
+        cfg = TrainConfig(algo="maddpg", features=SET, batch_size=32, warmup_steps=8,
+                          buffer_size=256, network=POINTER, pointer_gradient=gradient,
+                          actor_lr=3e-2, action_reg=0.0, grad_clip_norm=None, prior_kl=kl)
+        return _learner(cfg, env_cfg)
+
+    batch = played_buffer(BSSNVecEnv(env_cfg, 4), 16).sample(32, torch.Generator().manual_seed(0))
+    free, anchored = make(1e-9), make(10.0)
+    start = torch.log_softmax(free.actor.candidates(batch.obs)[2], dim=-1).detach()
+
+    def learner_kl(lr: Learner) -> torch.Tensor:
+        with torch.no_grad():
+            return lr.prior_kl(batch.obs, lr.actor.candidates(batch.obs)[2])
+
+    assert float(learner_kl(anchored).abs().max()) < 1e-6
+    stats: dict[str, torch.Tensor] = {}
+    for _ in range(10):
+        free._actor_step(batch)
+        anchored._actor_step(batch, stats)
+
+    def kl(lr: Learner) -> torch.Tensor:
+        with torch.no_grad():
+            logp = torch.log_softmax(lr.actor.candidates(batch.obs)[2], dim=-1)
+        return (logp.exp() * (logp - start)).sum(dim=-1).mean(dim=-1)  # (M,)
+
+    torch.testing.assert_close(learner_kl(anchored), kl(anchored))
+    assert torch.all(kl(anchored) < kl(free)) and float(kl(free).min()) > 0
+    assert "prior_kl" in stats
+
+
+def test_prior_kl_reference_survives_a_checkpoint_and_is_required() -> None:
+    from mcec.algos import CheckpointError
+
+    env_cfg = _env(n=5, m=3)
+    cfg = TrainConfig(algo="maddpg", features=SET, batch_size=32, warmup_steps=8,
+                      buffer_size=256, network=POINTER, actor_lr=3e-2, prior_kl=1.0)
+    lr = _learner(cfg, env_cfg)
+    batch = played_buffer(BSSNVecEnv(env_cfg, 4), 16).sample(32, torch.Generator().manual_seed(0))
+    ref = {k: v.clone() for k, v in lr.actor.state_dict().items()}
+    for _ in range(3):
+        lr.update(batch)
+    state = lr.state_dict()
+    again = _learner(cfg.model_copy(update={"seed": 5}), env_cfg)
+    again.load_state_dict(state)
+    assert again.actor_ref is not None
+    for k, v in again.actor_ref.state_dict().items():
+        assert torch.equal(v, ref[k])  # the start, not the trained actor
+    del state["actor_ref"]
+    with pytest.raises(CheckpointError, match="actor_ref"):
+        again.load_state_dict(state)
+    with pytest.raises(ValueError, match="prior_kl"):
+        TrainConfig(prior_kl=1.0)

@@ -21,6 +21,7 @@ from mcec.algos import (
 )
 from mcec.algos.features import SET_NODE_FEATURES, NodeFeatures
 from mcec.algos.learner import Learner
+from mcec.algos.models import make_actor
 from mcec.algos.set_networks import SetActor, SetCritic, pool
 from mcec.algos.spec import AgentSpec
 from mcec.config import EnvConfig, load_env_config
@@ -274,6 +275,74 @@ def test_pointer_prior_prefers_near_needy_nodes_no_teammate_is_nearer_to() -> No
     reach_x = torch.tensor([1.0, 0.01 / max(0.01, reach)])
     torch.testing.assert_close(a[0], (w * reach_x).sum())
     torch.testing.assert_close(a[1], torch.tensor(0.0))
+
+
+def _charging_obs(cfg: EnvConfig, energy: list[float], east_m: list[float]) -> torch.Tensor:
+    """(1, 1, obs_dim) for UAV 0 of :func:`_env`: the nodes ``east_m`` east of it (L = 1000 m),
+    fresh readings, no teammate near."""
+    lay = observation_layout(cfg)
+    o = np.zeros(observation_dim(cfg), dtype=np.float32)
+    o[lay["position"]], o[lay["battery"]] = [0.5, 0.5, 1.0], 0.9
+    o[lay["energy"]], o[lay["age"]] = energy, 0.0
+    o[lay["node_x"]] = np.asarray(east_m) / cfg.scenario.area_size_m
+    o[lay["teammates"]] = [0.4, 0.4]
+    return torch.as_tensor(o)[None, None]
+
+
+def test_charging_feature_marks_the_node_a_hovering_uav_would_charge() -> None:
+    cfg = _env()  # charging radius 10 m
+    col = SET_NODE_FEATURES.index("charging")
+    feats = NodeFeatures.for_env(cfg, 0, 0)
+
+    def charging(energy: list[float], east_m: list[float]) -> list[float]:
+        return feats.set_view(_charging_obs(cfg, energy, east_m))[1][0, 0, :, col].tolist()
+
+    assert charging([0.5, 0.5, 0.5], [4.0, 6.0, 300.0]) == [1, 0, 0]  # the nearest only
+    assert charging([0.5, 0.5, 0.5], [300.0, -6.0, 200.0]) == [0, 1, 0]
+    assert charging([1.0, 0.5, 0.5], [4.0, 6.0, 300.0]) == [0, 0, 0]  # full: nothing to charge
+    assert charging([0.0, 0.5, 0.5], [4.0, 6.0, 300.0]) == [0, 0, 0]  # dead (fresh reading 0)
+    assert charging([0.5, 0.5, 0.5], [15.0, 20.0, 300.0]) == [0, 0, 0]  # out of range
+    big = _env(**{"charging.radius_m": 20.0})
+    feats = NodeFeatures.for_env(big, 0, 0)
+    assert charging([0.5, 0.5, 0.5], [15.0, 20.0, 300.0]) == [1, 0, 0]
+
+
+def test_charging_prior_stays_on_the_node_until_it_is_full() -> None:
+    """dist -0.5, energy -4, team_closer -3, charging +4 (configs/train/maddpg-set-charge.yaml):
+    a UAV 4 m from a node at 0.95 E_cap stays there, though a node 100 m east is at 0.1 and the
+    default nearest-neediest prior would leave for it; once the node is full it leaves."""
+    cfg = _env()
+    weights = {"dist": -0.5, "energy": -4.0, "team_closer": -3.0, "charging": 4.0}
+
+    def pick(energy: list[float], prior_weights: dict[str, float] | None) -> int:
+        actor = SetActor(NodeFeatures.for_env(cfg, 0, 0), 3, (16,), (8,), activation="relu",
+                         final_init=0.5, generator=torch.Generator().manual_seed(0),
+                         head="pointer", prior=1.0, prior_weights=prior_weights)
+        with torch.no_grad():
+            actor.score.weight.zero_()  # only the prior term is left
+        _, _, logits, _ = actor.candidates(_charging_obs(cfg, energy, [4.0, 100.0, 600.0]))
+        return int(logits[0, 0].argmax())
+
+    # stay: 4 - 4 * 0.95 - 0.5 * 0.004 = 0.198 > leave: -4 * 0.1 - 0.5 * 0.1 = -0.45
+    assert pick([0.95, 0.1, 0.5], weights) == 0
+    # full: -4 - 0.002 < -0.45
+    assert pick([1.0, 0.1, 0.5], weights) == 1
+    # the default: stay -0.95 - 0.004 < leave -0.1 - 0.1
+    assert pick([0.95, 0.1, 0.5], None) == 1
+
+
+def test_prior_weights_reach_the_actor_and_unknown_features_are_named() -> None:
+    weights = {"dist": -0.5, "charging": 4.0}
+    cfg = TrainConfig(features=SET, network={"actor_head": "pointer", "pointer_prior": 2.0,
+                                             "pointer_prior_weights": weights})
+    env_cfg = _env()
+    actor = make_actor(cfg, AgentSpec.of(BSSNVecEnv(env_cfg, 1)),
+                       NodeFeatures.for_env(env_cfg, 0, 0), torch.Generator().manual_seed(0))
+    assert isinstance(actor, SetActor)
+    w = dict(zip(SET_NODE_FEATURES, actor.prior.weight[0, :, 0].tolist(), strict=True))
+    assert w == {k: 2.0 * weights.get(k, 0.0) for k in SET_NODE_FEATURES}
+    with pytest.raises(ValueError, match=r"pointer_prior_weights.*'charge'"):
+        TrainConfig(network={"pointer_prior_weights": {"charge": 1.0}})
 
 
 def test_straight_through_pointer_hands_the_env_the_exact_reach_command() -> None:

@@ -21,6 +21,7 @@ from pathlib import Path
 from typing import Any
 
 import torch
+from torch import nn
 
 from mcec.algos.spec import fingerprint_mismatch
 from mcec.config import ConfigError
@@ -35,6 +36,20 @@ class CheckpointError(ConfigError):
 
     A :class:`~mcec.config.ConfigError` (so a ValueError), which the CLI prints without a
     traceback."""
+
+
+def load_weights(module: nn.Module, state: dict[str, Any], source: object, what: str) -> None:
+    """``module.load_state_dict(state)``, a mismatch raised as :class:`CheckpointError` naming
+    ``source`` (the file) and ``what`` (the network), with torch's first complaint: e.g. a
+    checkpoint of an mcec whose set view had other node features."""
+    try:
+        module.load_state_dict(state)
+    except RuntimeError as exc:
+        lines = [ln.strip() for ln in str(exc).splitlines()[1:] if ln.strip()]
+        first = lines[0] if lines else str(exc)
+        more = f" (and {len(lines) - 1} more)" if len(lines) > 1 else ""
+        raise CheckpointError(f"{source}: the {what} weights do not fit the network this config "
+                              f"builds, written by another mcec version? {first}{more}") from None
 
 
 def checkpoint_name(episodes: int) -> str:

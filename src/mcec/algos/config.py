@@ -22,6 +22,10 @@ class _Frozen(BaseModel):
     )
 
 
+DEFAULT_PRIOR_WEIGHTS = {"dist": -1.0, "energy": -1.0, "team_closer": -1.0}
+"""network.pointer_prior_weights by default: a soft nearest-neediest rule."""
+
+
 class NetworkConfig(_Frozen):
     """Actor and critic MLPs (not in the paper; see docs/training.md 'Networks')."""
 
@@ -62,16 +66,25 @@ class NetworkConfig(_Frozen):
     )
     pointer_prior: float = Field(
         1.0, ge=0, description="features.kind: set with the pointer head: the learned linear "
-        "term of each node's logit starts at -this on its distance / L, its energy / E_cap and "
-        "'a teammate is nearer' (mcec.algos.set_networks.SetActor), a soft nearest-neediest "
-        "rule; 0 starts from a uniform softmax, which flies every UAV to the nodes' centroid. "
+        "term of each node's logit starts at this times pointer_prior_weights; by default -this "
+        "on its distance / L, its energy / E_cap and 'a teammate is nearer' "
+        "(mcec.algos.set_networks.SetActor), a soft nearest-neediest rule; 0 starts from a "
+        "uniform softmax, which flies every UAV to the nodes' centroid. "
         "The straight-through argmax does not depend on the scale, the gradient does: at 10 "
         "the softmax saturates and the actor barely learns (docs/training.md)."
+    )
+    pointer_prior_weights: dict[str, float] = Field(
+        default_factory=lambda: dict(DEFAULT_PRIOR_WEIGHTS), description="The shape of that "
+        "linear term: its starting weight on each named node feature "
+        "(mcec.algos.features.SET_NODE_FEATURES), times pointer_prior; unnamed features start "
+        "at 0. The default is the soft nearest-neediest rule; configs/train/maddpg-set-charge.yaml "
+        "adds 'charging' (stay on the node being charged until it is full) and weighs energy "
+        "8x distance (docs/training.md, seventh round)."
     )
     set_embed: tuple[int, ...] = Field(
         (32,), min_length=1, description="features.kind: set only: widths of the shared "
         "per-node and per-teammate encoders (mcec.algos.set_networks). One layer of 32: a node "
-        "token has 10 features, and every update encodes M x batch x N tokens (30,720 for the "
+        "token has 11 features, and every update encodes M x batch x N tokens (30,720 for the "
         "paper preset), so the encoder's width sets the update's cost."
     )
     critic_readout: Literal["pool", "target"] = Field(
@@ -95,6 +108,12 @@ class NetworkConfig(_Frozen):
             # The critic's action branch joins at its first hidden layer: without one it would
             # ignore the actions (and the actor would get no gradient).
             raise ValueError("critic_hidden: needs at least one hidden layer")
+        from mcec.algos.features import SET_NODE_FEATURES
+
+        unknown = sorted(set(self.pointer_prior_weights) - set(SET_NODE_FEATURES))
+        if unknown:
+            raise ValueError(f"pointer_prior_weights: unknown node feature(s) {unknown}; "
+                             f"known: {', '.join(SET_NODE_FEATURES)}")
         return self
 
 
@@ -208,6 +227,13 @@ class TrainConfig(_Frozen):
         "features.kind: set, the pointer head with pointer_mode: straight_through and set "
         "critics; 0 disables it."
     )
+    prior_kl: float = Field(
+        0.0, ge=0, description="Anchor the pointer to its untrained start: the actor loss adds "
+        "this times KL(pi || pi_0) between the softmax over the nodes and that of the actor as "
+        "initialised (a frozen copy; KL-regularised RL toward a behaviour prior, as Tirumala et "
+        "al. 2020). The policy then leaves the prior's choice only where the critic's gain "
+        "outweighs it. Needs features.kind: set and the pointer head; 0 disables it."
+    )
     critic_warmup_updates: int = Field(
         0, ge=0, description="Updates at the start of learning that train the critics (and "
         "soft-update their targets) without moving the actors. A fresh critic's action-gradients "
@@ -318,6 +344,9 @@ class TrainConfig(_Frozen):
             raise ValueError("cql_alpha: needs features.kind: set with critic_view: same and "
                              "critic features, and network.actor_head: pointer with "
                              "pointer_mode: straight_through (its actions are node commands)")
+        if self.prior_kl > 0 and not (self.set_networks and self.network.actor_head == "pointer"):
+            raise ValueError("prior_kl: needs features.kind: set and network.actor_head: pointer "
+                             "(it compares the pointer's softmax over the nodes)")
         need = max(self.batch_size, self.warmup_steps, self.num_envs)
         if self.buffer_size < need:
             raise ValueError(

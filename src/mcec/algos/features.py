@@ -30,10 +30,12 @@ from mcec.config import EnvConfig
 NODE_FEATURES = ("reach_x", "reach_y", "dx", "dy", "dist", "energy", "age")
 """Per selected node: the velocity command that reaches it, (dx, dy) / max(dist, reach), then
 its offset and distance / L, energy / E_cap and reading age / T as observed."""
-SET_NODE_FEATURES = (*NODE_FEATURES, "dead", "team_dist", "team_closer")
+SET_NODE_FEATURES = (*NODE_FEATURES, "dead", "team_dist", "team_closer", "charging")
 """Per node of the set view (:meth:`NodeFeatures.set_view`): :data:`NODE_FEATURES`, then 1 for a
 node known to be dead, the distance / L from the node to the nearest teammate (sqrt 2 without
-teammates in the observation), and 1 when that teammate is nearer to it than this UAV."""
+teammates in the observation), 1 when that teammate is nearer to it than this UAV, and 1 when
+this UAV, hovering, would charge the node now (section 3.1: it is the UAV's nearest node,
+within the charging radius, alive and observed below E_cap)."""
 TEAM_FEATURES = ("dx", "dy", "dx_fine", "dy_fine")
 """Per teammate of the set view: its offset / L and ``clip(offset L / reach, -1, 1)``."""
 
@@ -122,10 +124,12 @@ class NodeFeatures(nn.Module):
             the reach command saturates.
         relative: whether node_x, node_y hold node-minus-UAV offsets (``node_frame: relative``)
             or node positions (``absolute``).
+        radius_m: the charging radius, m (the set view's ``charging`` feature); None: no node
+            is ever in range.
     """
 
     def __init__(self, layout: dict[str, slice], area_m: float, reach_m: float, relative: bool,
-                 k_nearest: int, k_neediest: int) -> None:
+                 k_nearest: int, k_neediest: int, radius_m: float | None = None) -> None:
         super().__init__()
         n = layout["energy"].stop - layout["energy"].start
         if not 0 <= k_nearest <= n or not 0 <= k_neediest <= n:
@@ -135,6 +139,7 @@ class NodeFeatures(nn.Module):
         self.reach = reach_m / area_m  # in units of L
         self.fine = area_m / reach_m
         self.relative, self.k_near, self.k_need = relative, k_nearest, k_neediest
+        self.radius = -1.0 if radius_m is None else radius_m / area_m  # in units of L
         self.head = layout["depot"].stop  # position, battery, depot: the entries before nodes
         team = layout["teammates"]
         self.team_dim = team.stop - team.start
@@ -144,15 +149,20 @@ class NodeFeatures(nn.Module):
 
     def with_rows(self, k_nearest: int, k_neediest: int) -> NodeFeatures:
         """The same geometry with other listed-row counts."""
-        return NodeFeatures(self.layout, 1.0, self.reach, self.relative, k_nearest, k_neediest)
+        return NodeFeatures(self.layout, 1.0, self.reach, self.relative, k_nearest, k_neediest,
+                            None if self.radius < 0 else self.radius)
 
     @classmethod
     def for_env(cls, env_cfg: EnvConfig, k_nearest: int, k_neediest: int) -> NodeFeatures:
         from mcec.sim.observation import observation_layout
 
         reach = env_cfg.uav.max_speed_mps * env_cfg.scenario.slot_s
+        ch = env_cfg.charging
+        # Per-UAV radii: the features do not know the agent, so the largest (a UAV with a
+        # smaller one sees a node as in range a little early).
+        radius = max(ch.radii_m) if ch.radii_m else ch.radius_m
         return cls(observation_layout(env_cfg), env_cfg.scenario.area_size_m, reach,
-                   env_cfg.observation.node_frame == "relative", k_nearest, k_neediest)
+                   env_cfg.observation.node_frame == "relative", k_nearest, k_neediest, radius)
 
     def nodes(self, obs: Tensor) -> Tensor:
         """(..., N, 7) rows of :data:`NODE_FEATURES` for every node, in observation order."""
@@ -169,7 +179,7 @@ class NodeFeatures(nn.Module):
         """The observation as sets, for :mod:`mcec.algos.set_networks`: (..., obs_dim) ->
 
         - own entries (..., 7): position, battery and nearest depot, as observed;
-        - nodes (..., N, 10): :data:`SET_NODE_FEATURES` per node, in observation order;
+        - nodes (..., N, 11): :data:`SET_NODE_FEATURES` per node, in observation order;
         - teammates (..., M - 1, 4): :data:`TEAM_FEATURES`, (..., 0, 4) without
           ``see_teammates``.
 
@@ -186,8 +196,12 @@ class NodeFeatures(nn.Module):
             td = torch.sqrt((rel * rel).sum(-1)).min(dim=-1).values
         else:
             td = torch.full(rows.shape[:-1], 2.0 ** 0.5, dtype=rows.dtype, device=rows.device)
-        closer = (td < rows[..., 4]).to(rows.dtype)
-        nodes = torch.cat([rows, dead[..., None], td[..., None], closer[..., None]], dim=-1)
+        dist = rows[..., 4]
+        closer = (td < dist).to(rows.dtype)
+        nearest = dist == dist.amin(dim=-1, keepdim=True)
+        charging = (nearest & (dist <= self.radius) & (dead == 0) & (energy < 1.0)).to(rows.dtype)
+        nodes = torch.cat([rows, dead[..., None], td[..., None], closer[..., None],
+                           charging[..., None]], dim=-1)
         mates = torch.cat([team, (team * self.fine).clamp(-1.0, 1.0)], dim=-1)
         return obs[..., : self.head], nodes, mates.reshape(*lead, -1, len(TEAM_FEATURES))
 

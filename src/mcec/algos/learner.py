@@ -125,7 +125,13 @@ class Learner:
         # Algorithm 1 line 5: targets start as copies.
         self.actor_target.load_state_dict(self.actor.state_dict())
         self.critic_target.load_state_dict(self.critic.state_dict())
-        for p in (*self.actor_target.parameters(), *self.critic_target.parameters()):
+        # prior_kl: the actor as initialised, frozen, whose pointer softmax anchors the actor's.
+        self.actor_ref: AnyActor | None = None
+        if cfg.prior_kl > 0:
+            self.actor_ref = actor().to(self.device)
+            self.actor_ref.load_state_dict(self.actor.state_dict())
+        refs = () if self.actor_ref is None else tuple(self.actor_ref.parameters())
+        for p in (*self.actor_target.parameters(), *self.critic_target.parameters(), *refs):
             p.requires_grad_(False)
         # Adam is elementwise, so one optimizer over stacked weights equals M separate ones.
         # The fused kernel is 3-4x faster than foreach for these small tensors on CPU.
@@ -207,7 +213,7 @@ class Learner:
         if self.num_updates <= cfg.critic_warmup_updates:
             self.soft_update(actors=False)
         elif self.num_updates % cfg.actor_delay == 0:
-            out["actor_loss"] = self._actor_step(batch)
+            out["actor_loss"] = self._actor_step(batch, out)
             self.soft_update()
         return out
 
@@ -227,15 +233,20 @@ class Learner:
         # terminal state of the MDP, so its next value counts.
         return cfg.reward_scale * batch.rewards + cfg.gamma * (1.0 - batch.terminated) * q_next
 
-    def _actor_step(self, batch: Batch) -> Tensor:
+    def _actor_step(self, batch: Batch, stats: dict[str, Tensor] | None = None) -> Tensor:
         cfg = self.cfg
         critic_params = self._params(self.critic)
         for p in critic_params:  # the actor loss must not build critic weight grads
             p.requires_grad_(False)
+        logits = None
         if cfg.pointer_gradient == "expected":
-            q_pi, mu, pre = self._expected_q(batch)
+            q_pi, mu, pre, logits = self._expected_q(batch)
         else:
-            mu, pre = self.actor.act_and_pre(batch.obs)
+            if cfg.prior_kl > 0:
+                assert isinstance(self.actor, SetActor)
+                mu, pre, logits, _ = self.actor.candidates(batch.obs)
+            else:
+                mu, pre = self.actor.act_and_pre(batch.obs)
             q_pi = self.critic(*self.actor_critic_input(batch.obs, batch.actions, mu,
                                                         batch.state))[0]
         # Eq. 24: ascend Q_j along a_{u_j} = mu_j(o_j); the regularizer keeps tanh (or the
@@ -248,6 +259,11 @@ class Learner:
             bc = (mu - batch.actions).pow(2).sum(dim=-1).mean(dim=-1)  # (M,)
             q_term = lam * q_term - bc
         loss = -q_term.sum() + cfg.action_reg * pre.pow(2).mean(dim=(1, 2)).sum()
+        kl = None
+        if cfg.prior_kl > 0:
+            assert logits is not None
+            kl = self.prior_kl(batch.obs, logits)  # (M,)
+            loss = loss + cfg.prior_kl * kl.sum()
         self.actor_opt.zero_grad(set_to_none=True)
         loss.backward()
         if cfg.grad_clip_norm is not None:
@@ -255,7 +271,19 @@ class Learner:
         _adam_step(self.actor_opt)
         for p in critic_params:
             p.requires_grad_(True)
+        if kl is not None and stats is not None:
+            stats["prior_kl"] = kl.detach().mean()
         return loss.detach() / q_pi.shape[0]
+
+    def prior_kl(self, obs: Tensor, logits: Tensor) -> Tensor:
+        """``prior_kl``'s divergence per agent (M,): the batch mean of KL(pi || pi_0) between
+        the pointer's softmax over the nodes, ``logits`` (M, W, N) as
+        :meth:`SetActor.candidates` scales them, and the frozen initial actor's on ``obs``."""
+        assert isinstance(self.actor_ref, SetActor)
+        with torch.no_grad():
+            ref = torch.log_softmax(self.actor_ref.candidates(obs)[2], dim=-1)
+        logp = torch.log_softmax(logits, dim=-1)
+        return (logp.exp() * (logp - ref)).sum(dim=-1).mean(dim=-1)
 
     def _conservative(self, batch: Batch, q: Tensor) -> Tensor:
         """``cql_alpha``'s term, summed over heads and agents: mean over the batch of
@@ -271,9 +299,10 @@ class Learner:
         live = ~dead.all(dim=-1)  # a network with every node dead has no choice to penalise
         return torch.where(live, lse - q, torch.zeros_like(q)).mean(dim=-1).sum()
 
-    def _expected_q(self, batch: Batch) -> tuple[Tensor, Tensor, Tensor]:
+    def _expected_q(self, batch: Batch) -> tuple[Tensor, Tensor, Tensor, Tensor]:
         """``pointer_gradient: expected``: sum_i softmax_i Q_j(o, c_i, a_-j) over the commands
-        c_i toward every node (M, W), with the actions and pre-activations (M, W, .). The
+        c_i toward every node (M, W), with the actions and pre-activations (M, W, .) and the
+        pointer's scaled logits (M, W, N). The
         gradient reaches the logits through the softmax (w_i (Q_i - sum_k w_k Q_k), the values
         of the actual moves) and the tanh components through every c_i."""
         assert isinstance(self.actor, SetActor) and isinstance(self.critic, SetCritic)
@@ -281,7 +310,7 @@ class Learner:
         w = torch.softmax(logits, dim=-1)
         x, mixed = self.actor_critic_input(batch.obs, batch.actions, mu.detach(), batch.state)
         q = self.critic(x, mixed, own_candidates=cand)[0]  # (M, W, N)
-        return (w * q).sum(dim=-1), mu, pre
+        return (w * q).sum(dim=-1), mu, pre, logits
 
     @torch.no_grad()
     def soft_update(self, actors: bool = True) -> None:
@@ -312,11 +341,22 @@ class Learner:
             "critic_target": self.critic_target.state_dict(),
             "actor_opt": self.actor_opt.state_dict(), "critic_opt": self.critic_opt.state_dict(),
             "num_updates": self.num_updates, "generator": self.gen.get_state(),
+            **({} if self.actor_ref is None else {"actor_ref": self.actor_ref.state_dict()}),
         }
 
-    def load_state_dict(self, d: dict[str, Any]) -> None:
-        for name in ("actor", "critic", "actor_target", "critic_target"):
-            getattr(self, name).load_state_dict(d[name])
+    def load_state_dict(self, d: dict[str, Any], source: object = "checkpoint") -> None:
+        """Restore :meth:`state_dict`; networks that do not fit raise
+        :class:`~mcec.algos.checkpoint.CheckpointError` naming ``source``."""
+        from mcec.algos.checkpoint import CheckpointError, load_weights
+
+        names: tuple[str, ...] = ("actor", "critic", "actor_target", "critic_target")
+        if self.actor_ref is not None:
+            if "actor_ref" not in d:
+                raise CheckpointError(f"{source}: no prior_kl reference actor (actor_ref) in the "
+                                      "checkpoint, but the config sets prior_kl")
+            names += ("actor_ref",)
+        for name in names:
+            load_weights(getattr(self, name), d[name], source, name.replace("_", " "))
         self.actor_opt.load_state_dict(d["actor_opt"])
         self.critic_opt.load_state_dict(d["critic_opt"])
         self.num_updates = int(d["num_updates"])

@@ -27,6 +27,7 @@ def make_actor(cfg: TrainConfig, spec: AgentSpec, features: NodeFeatures | None,
                         activation=net.activation, final_init=net.final_layer_init,
                         generator=generator, head=net.actor_head,
                         temperature=net.pointer_temperature, prior=net.pointer_prior,
+                        prior_weights=net.pointer_prior_weights,
                         straight_through=net.pointer_mode == "straight_through",
                         hover=cfg.hover_deadzone)
     return Actor(spec.num_agents, spec.obs_dim, spec.act_dim, net.actor_hidden,

@@ -10,7 +10,13 @@ import numpy as np
 import torch
 from numpy.typing import NDArray
 
-from mcec.algos.checkpoint import BEST, CheckpointError, load_checkpoint, resolve_checkpoint
+from mcec.algos.checkpoint import (
+    BEST,
+    CheckpointError,
+    load_checkpoint,
+    load_weights,
+    resolve_checkpoint,
+)
 from mcec.algos.config import TrainConfig
 from mcec.algos.features import hover_deadzone
 from mcec.algos.models import AnyActor, make_actor
@@ -58,10 +64,13 @@ class LearnedPolicy:
         return hover_deadzone(a, self.hover)
 
 
-def actor_from_payload(payload: dict[str, Any], env_cfg: EnvConfig | None = None
+def actor_from_payload(payload: dict[str, Any], env_cfg: EnvConfig | None = None,
+                       source: object = "checkpoint",
                        ) -> tuple[AnyActor, TrainConfig, dict[str, Any]]:
     """Rebuild the actor of a checkpoint payload (weights loaded), with its input features
     rebuilt from the stored train config and ``env_cfg``, by default the stored env config.
+    Weights that do not fit raise :class:`~mcec.algos.checkpoint.CheckpointError` naming
+    ``source``.
 
     Another ``env_cfg`` is for set networks (``features.kind: set``), whose weights fit any N
     and M: the actor is then built for that environment's layout.
@@ -76,7 +85,7 @@ def actor_from_payload(payload: dict[str, Any], env_cfg: EnvConfig | None = None
     spec = AgentSpec(sp["num_agents"], sp["obs_shape"][0], sp["action_shape"][0],
                      sp["state_dim"])
     actor = make_actor(cfg, spec, make_features(cfg, env_cfg), torch.Generator())
-    actor.load_state_dict(payload["learner"]["actor"])
+    load_weights(actor, payload["learner"]["actor"], source, "actor")
     actor.eval()
     return actor, cfg, sp
 
@@ -125,7 +134,7 @@ def load_policy(path: str | Path, env_cfg: EnvConfig | None = None) -> LearnedPo
                      if k.startswith("observation.")]
             raise CheckpointError(f"{ckpt}: the policy was trained on other observations than "
                                   f"this environment gives; evaluate with {' '.join(flags)}")
-    actor, cfg, sp = actor_from_payload(payload, env_cfg if transfer else None)
+    actor, cfg, sp = actor_from_payload(payload, env_cfg if transfer else None, ckpt)
     obs_dim, agents = sp["obs_shape"][0], sp["num_agents"]
     if transfer:
         assert env_cfg is not None

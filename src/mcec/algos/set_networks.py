@@ -21,18 +21,17 @@ out for actors and (K, M, B) for K critic heads. Inside, a set of S tokens per r
 from __future__ import annotations
 
 import itertools
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 import torch
 from torch import Tensor, nn
 
+from mcec.algos.config import DEFAULT_PRIOR_WEIGHTS
 from mcec.algos.features import SET_NODE_FEATURES, TEAM_FEATURES, NodeFeatures, preimage_rows
 from mcec.algos.networks import _ACTIVATIONS, StackedLinear, StackedMLP, pointer_weights
 
 OWN = 7
 """Own entries of the set view: position (3), battery (1), nearest depot (3)."""
-PRIOR_FEATURES = ("dist", "energy", "team_closer")
-"""Node features whose weights in the pointer's linear prior term start at ``-prior``."""
 DEAD_LOGIT = 1e4
 """Subtracted from a dead node's pointer logit: exp(-1e4) is 0, so it gets no weight."""
 
@@ -100,10 +99,12 @@ class SetActor(nn.Module):
       see :func:`mcec.algos.networks.pointer_weights`, and the reach commands are their
       pre-images under the trainer's hover dead-zone ``hover``,
       :func:`mcec.algos.features.preimage_rows`, so the env gets the exact command). The
-      linear term w_p is learned and starts at ``-prior`` on the distance, the energy and "a
-      teammate is nearer" (0 elsewhere): the untrained actor prefers near, needy nodes that no
-      teammate is closer to, a soft nearest-job-next, where a uniform softmax over N nodes
-      would send every UAV to the nodes' centroid, into each other.
+      linear term w_p is learned and starts at ``prior`` times ``prior_weights`` (feature name
+      -> weight, 0 for the unnamed; default :data:`~mcec.algos.config.DEFAULT_PRIOR_WEIGHTS`,
+      -1 on the distance, the energy and "a teammate is nearer"): the untrained actor prefers
+      near, needy nodes that no teammate is closer to, a soft nearest-job-next, where a
+      uniform softmax over N nodes would send every UAV to the nodes' centroid, into each
+      other. A positive weight on "charging" keeps a UAV on the node it charges until full.
 
     :meth:`act_and_pre` returns the pre-activations u (the learned logits without the prior,
     and the tanh inputs), which the action regularizer penalises.
@@ -113,6 +114,7 @@ class SetActor(nn.Module):
                  embed: Sequence[int], *, activation: str, final_init: float,
                  generator: torch.Generator, head: str = "mlp",
                  temperature: float = 1.0, prior: float = 0.0,
+                 prior_weights: Mapping[str, float] | None = None,
                  straight_through: bool = False, hover: float = 0.0) -> None:
         super().__init__()
         if head not in ("mlp", "pointer"):
@@ -136,8 +138,9 @@ class SetActor(nn.Module):
             self.prior = StackedLinear(1, len(SET_NODE_FEATURES), 1, generator, bias=False)
             with torch.no_grad():
                 self.prior.weight.zero_()
-                for name in PRIOR_FEATURES:
-                    self.prior.weight[0, SET_NODE_FEATURES.index(name), 0] = -prior
+                weights = DEFAULT_PRIOR_WEIGHTS if prior_weights is None else prior_weights
+                for name, w in weights.items():
+                    self.prior.weight[0, SET_NODE_FEATURES.index(name), 0] = prior * w
         self.act = _ACTIVATIONS[activation]
 
     def act_and_pre(self, obs: Tensor) -> tuple[Tensor, Tensor]:

@@ -47,7 +47,7 @@ from mcec.config import EnvConfig
 from mcec.policies.base import Policy
 
 EnvFactory = Callable[[int], VecEnv]
-STAT_KEYS = ("critic_loss", "actor_loss", "q", "q_target", "cql_gap")
+STAT_KEYS = ("critic_loss", "actor_loss", "q", "q_target", "cql_gap", "prior_kl")
 """Learner statistics logged per round (means over the round's updates)."""
 
 
@@ -166,7 +166,7 @@ class Trainer:
         if diff:
             raise CheckpointError(f"{ckpt}: the checkpoint's spaces do not match the "
                                   "environment: " + "; ".join(diff))
-        trainer.load_state_dict(payload)
+        trainer.load_state_dict(payload, ckpt)
         # Resuming from an older checkpoint abandons the newer ones' timeline (the CSVs were cut
         # back to this point): set them aside so that no later lookup picks them.
         for newer in list_checkpoints(ckpt.parent):
@@ -342,8 +342,8 @@ class Trainer:
             "versions": {"mcec": str(mcec.__version__), "torch": str(torch.__version__)},
         }
 
-    def load_state_dict(self, d: dict[str, Any]) -> None:
-        self.learner.load_state_dict(d["learner"])
+    def load_state_dict(self, d: dict[str, Any], source: object = "checkpoint") -> None:
+        self.learner.load_state_dict(d["learner"], source)
         self.noise.load_state_dict(d["noise"])
         self.rng.bit_generator.state = d["rng"]["explore"]
         c = d["counters"]
