@@ -1,7 +1,7 @@
 """Update cost of the set networks (features.kind: set) against the fixed-length networks over
 the egocentric 4 + 4 listed nodes, both with the pointer head, measured in turns in one run
 (mcec.bench.timing.rates), on the paper preset at M = 3, batch 256, one torch thread; and the
-set update with each of the sixth round's options (docs/training.md) against it.
+set update with each of the sixth and seventh rounds' options (docs/training.md) against it.
 
     .venv/bin/python scripts/bench_set_update.py [--seconds 3]
 
@@ -51,11 +51,12 @@ def main() -> None:
                               features=make_features(cfg, env_cfg))
             fns[f"{algo}, {name}"] = (lambda lr=learner: lr.update(batch))
     st = {"actor_head": "pointer", "pointer_mode": "straight_through"}
-    options: dict[str, dict[str, object]] = {  # the sixth round's options, MADDPG only
+    options: dict[str, dict[str, object]] = {  # the rounds' options, MADDPG only
         "set, straight-through": {},
         "set, pointer_gradient expected": {"pointer_gradient": "expected"},
         "set, cql_alpha": {"cql_alpha": 0.1},
         "set, critic_readout target": {"network": {**st, "critic_readout": "target"}},
+        "set, prior_kl": {"prior_kl": 1.0},
     }
     for name, opt in options.items():
         cfg = TrainConfig.model_validate({"algo": "maddpg", "network": st,

@@ -23,14 +23,13 @@ import numpy as np
 import torch
 
 from mcec.algos.checkpoint import load_checkpoint
-from mcec.algos.features import SET_NODE_FEATURES
 from mcec.algos.models import make_actor
 from mcec.algos.policy import LearnedPolicy, actor_from_payload
 from mcec.algos.set_networks import SetActor
 from mcec.algos.spec import AgentSpec
 from mcec.algos.trainer import make_features
 from mcec.commands.train import resolve_configs
-from mcec.config import EnvConfig, parse_overrides
+from mcec.config import ConfigError, EnvConfig, parse_overrides
 from mcec.envs.vector import BSSNVecEnv
 from mcec.evaluation import VALIDATION_START, eval_seeds, evaluate
 
@@ -58,8 +57,9 @@ def main() -> None:
     p.add_argument("--checkpoint", action="append", default=[], type=Path)
     p.add_argument("--seeds", type=int, default=8)
     p.add_argument("--prior-weight", action="append", default=[], metavar="FEATURE=W",
-                   help="set the untrained set actor's pointer-prior weight on a node feature "
-                   "(mcec.algos.features.SET_NODE_FEATURES), e.g. energy=-2")
+                   help="the untrained set actor's pointer-prior weight on a node feature "
+                   "(mcec.algos.features.SET_NODE_FEATURES), e.g. energy=-2: shorthand for "
+                   "--set network.pointer_prior_weights.FEATURE=W (times network.pointer_prior)")
     p.add_argument("--train-seeds", type=int, default=None, metavar="FIRST",
                    help="play training seeds FIRST, FIRST+1, ... instead of validation seeds "
                    "(for tuning)")
@@ -68,19 +68,17 @@ def main() -> None:
     seeds = (list(range(first, first + args.seeds)) if first is not None
              else eval_seeds(args.seeds, start=VALIDATION_START))
     if args.config:
-        cfg, env_cfg = resolve_configs(args.config, parse_overrides(args.set), {})
+        # --prior-weight is shorthand for the config key, which validates the feature name
+        weights = [f"network.pointer_prior_weights.{w}" for w in args.prior_weight]
+        try:
+            cfg, env_cfg = resolve_configs(args.config, parse_overrides([*args.set, *weights]), {})
+        except ConfigError as exc:
+            raise SystemExit(f"probe_actor: {exc}") from None
         spec = AgentSpec.of(BSSNVecEnv(env_cfg, 1))
         actor = make_actor(cfg, spec, make_features(cfg, env_cfg),
                            torch.Generator().manual_seed(cfg.seed))
-        for item in args.prior_weight:
-            name, _, value = item.partition("=")
-            if not isinstance(actor, SetActor) or actor.head != "pointer":
-                raise SystemExit("--prior-weight: needs features.kind: set and the pointer head")
-            if name not in SET_NODE_FEATURES:
-                raise SystemExit(f"--prior-weight: unknown node feature {name!r}; one of "
-                                 f"{', '.join(SET_NODE_FEATURES)}")
-            with torch.no_grad():
-                actor.prior.weight[0, SET_NODE_FEATURES.index(name), 0] = float(value)
+        if weights and not (isinstance(actor, SetActor) and actor.head == "pointer"):
+            raise SystemExit("--prior-weight: needs features.kind: set and the pointer head")
         pol = LearnedPolicy(actor, "untrained", spec.obs_dim, spec.num_agents, env_cfg,
                             hover=cfg.hover_deadzone)
         print("untrained", probe(pol, env_cfg, seeds))

@@ -11,6 +11,7 @@ One implementation; the variants are parameters of :class:`~mcec.algos.config.Tr
 
 from __future__ import annotations
 
+import copy
 from typing import Any
 
 import numpy as np
@@ -128,8 +129,7 @@ class Learner:
         # prior_kl: the actor as initialised, frozen, whose pointer softmax anchors the actor's.
         self.actor_ref: AnyActor | None = None
         if cfg.prior_kl > 0:
-            self.actor_ref = actor().to(self.device)
-            self.actor_ref.load_state_dict(self.actor.state_dict())
+            self.actor_ref = copy.deepcopy(self.actor)
         refs = () if self.actor_ref is None else tuple(self.actor_ref.parameters())
         for p in (*self.actor_target.parameters(), *self.critic_target.parameters(), *refs):
             p.requires_grad_(False)
