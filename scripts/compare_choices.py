@@ -34,6 +34,7 @@ import numpy as np
 import torch
 
 from mcec.algos.checkpoint import CheckpointError, load_checkpoint, load_weights
+from mcec.algos.config import TrainConfig
 from mcec.algos.features import SET_NODE_FEATURES
 from mcec.algos.models import make_actor
 from mcec.algos.policy import LearnedPolicy, actor_from_payload
@@ -60,8 +61,10 @@ def choice_classes(new: torch.Tensor, old: torch.Tensor, here: torch.Tensor,
     return cls
 
 
-def reference_actor(payload: dict, reference: Path | None, env_cfg: EnvConfig) -> SetActor:
-    """The checkpoint's ``actor_ref``, else the actor of ``reference``."""
+def reference_actor(payload: dict, source: Path, reference: Path | None,
+                    env_cfg: EnvConfig) -> SetActor:
+    """The checkpoint's ``actor_ref`` (the checkpoint read from ``source``), else the actor of
+    ``reference``."""
     if reference is not None:
         ref, _, _ = actor_from_payload(load_checkpoint(reference), env_cfg, source=reference)
     else:
@@ -69,14 +72,12 @@ def reference_actor(payload: dict, reference: Path | None, env_cfg: EnvConfig) -
         if state is None:
             raise SystemExit("compare_choices: the checkpoint has no prior_kl reference actor; "
                              "pass --reference CKPT")
-        from mcec.algos.config import TrainConfig
-
         cfg = TrainConfig.model_validate(payload["config"]["train"])
         sp = payload["spaces"]
         spec = AgentSpec(sp["num_agents"], sp["obs_shape"][0], sp["action_shape"][0],
                          sp["state_dim"])
         ref = make_actor(cfg, spec, make_features(cfg, env_cfg), torch.Generator())
-        load_weights(ref, state, "checkpoint", "actor ref")
+        load_weights(ref, state, source, "actor ref")
     if not isinstance(ref, SetActor):
         raise SystemExit("compare_choices: needs set pointer actors")
     return ref
@@ -101,7 +102,7 @@ def run() -> None:
     env_cfg = EnvConfig.model_validate(payload["config"]["env"])
     if not (isinstance(actor, SetActor) and actor.head == "pointer"):
         raise SystemExit("compare_choices: needs a set pointer actor")
-    ref = reference_actor(payload, args.reference, env_cfg)
+    ref = reference_actor(payload, args.checkpoint, args.reference, env_cfg)
     policy = LearnedPolicy(actor, "trained", sp["obs_shape"][0], sp["num_agents"], env_cfg,
                            hover=cfg.hover_deadzone)
     env = BSSNVecEnv(env_cfg, args.seeds)
