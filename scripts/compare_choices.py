@@ -33,14 +33,10 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from mcec.algos.checkpoint import CheckpointError, load_checkpoint, load_weights
-from mcec.algos.config import TrainConfig
+from mcec.algos.checkpoint import CheckpointError, load_checkpoint
 from mcec.algos.features import SET_NODE_FEATURES
-from mcec.algos.models import make_actor
 from mcec.algos.policy import LearnedPolicy, actor_from_payload
 from mcec.algos.set_networks import SetActor
-from mcec.algos.spec import AgentSpec
-from mcec.algos.trainer import make_features
 from mcec.config import EnvConfig
 from mcec.envs.vector import BSSNVecEnv
 from mcec.evaluation import VALIDATION_START, eval_seeds
@@ -65,19 +61,16 @@ def reference_actor(payload: dict, source: Path, reference: Path | None,
                     env_cfg: EnvConfig) -> SetActor:
     """The checkpoint's ``actor_ref`` (the checkpoint read from ``source``), else the actor of
     ``reference``."""
-    if reference is not None:
-        ref, _, _ = actor_from_payload(load_checkpoint(reference), env_cfg, source=reference)
-    else:
+    if reference is None:
         state = payload["learner"].get("actor_ref")
         if state is None:
             raise SystemExit("compare_choices: the checkpoint has no prior_kl reference actor; "
                              "pass --reference CKPT")
-        cfg = TrainConfig.model_validate(payload["config"]["train"])
-        sp = payload["spaces"]
-        spec = AgentSpec(sp["num_agents"], sp["obs_shape"][0], sp["action_shape"][0],
-                         sp["state_dim"])
-        ref = make_actor(cfg, spec, make_features(cfg, env_cfg), torch.Generator())
-        load_weights(ref, state, source, "actor ref")
+        # the same checkpoint, with the reference's weights in the actor's place
+        ref, _, _ = actor_from_payload({**payload, "learner": {"actor": state}}, env_cfg,
+                                       source=f"{source} (actor_ref)")
+    else:
+        ref, _, _ = actor_from_payload(load_checkpoint(reference), env_cfg, source=reference)
     if not isinstance(ref, SetActor):
         raise SystemExit("compare_choices: needs set pointer actors")
     return ref
