@@ -14,12 +14,17 @@ from pathlib import Path
 from typing import Any
 
 from mcec.config import ConfigError, EnvConfig, apply_overrides, build, flatten, load_env_config
-from mcec.experiments.spec import EvalSpec, RunSpec, SweepSpec, learned_methods
-from mcec.experiments.yamlio import load_strict_yaml
+from mcec.experiments.bases import load_sweep_data
+from mcec.experiments.spec import (
+    TRAIN_MAPPING_FIELDS,
+    EvalSpec,
+    RunSpec,
+    SweepSpec,
+    learned_methods,
+)
 
 TRAIN_PREFIX = "train."
 CONTROLLER_PREFIX = "controller."
-_TRAIN_KEEP = frozenset({"env_overrides"})  # TrainConfig fields whose value is a mapping
 
 
 @dataclass(frozen=True)
@@ -32,10 +37,11 @@ class SweepRun:
 
 
 def load_sweep(path: str | Path) -> tuple[SweepSpec, Path]:
-    """A sweep file -> (validated spec, the folder relative presets are resolved from)."""
+    """A sweep file -> (validated spec, the folder relative presets are resolved from). A
+    ``base:`` key lays the file over another sweep file (:mod:`mcec.experiments.bases`)."""
     p = Path(path)
     try:
-        spec = build(SweepSpec, load_strict_yaml(p))
+        spec = build(SweepSpec, load_sweep_data(p))
     except ConfigError as exc:
         raise ConfigError(f"{p}: {exc}") from None
     return spec, p.resolve().parent
@@ -120,7 +126,7 @@ def _learned_runs(spec: SweepSpec, method: str, env_cfg: EnvConfig,
     # Not kept whole: a variant's env_overrides add keys to the sweep's instead of replacing them.
     variant = flatten(spec.learned.get(method, {}))
     algo = variant.pop("algo", method)
-    base = apply_overrides(apply_overrides({}, flatten(spec.train, _TRAIN_KEEP)), variant)
+    base = apply_overrides(apply_overrides({}, flatten(spec.train, TRAIN_MAPPING_FIELDS)), variant)
     runs = []
     for seed in spec.seeds:
         data = apply_overrides(base, {**train_point, "algo": algo, "seed": seed})

@@ -16,6 +16,10 @@ from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 Kind = Literal["learned", "heuristic"]
 
+# TrainConfig fields whose value is a mapping of its own, kept whole when a train section is
+# flattened to dotted keys.
+TRAIN_MAPPING_FIELDS = frozenset({"env_overrides"})
+
 
 class _Frozen(BaseModel):
     model_config = ConfigDict(

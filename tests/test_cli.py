@@ -1,0 +1,27 @@
+"""The ``mcec`` entry point itself (each command is tested beside its package)."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.mark.parametrize("unbuffered", ["0", "1"])
+def test_a_closed_pipe_ends_quietly(unbuffered: str) -> None:
+    # ``mcec sweep --list | head -1``: the reader is gone before the listing is written.
+    env = {**os.environ, "PYTHONUNBUFFERED": unbuffered} if unbuffered == "1" else {
+        k: v for k, v in os.environ.items() if k != "PYTHONUNBUFFERED"}
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "mcec.cli", "sweep", str(ROOT / "configs/sweeps/tiny.yaml"),
+         "--list"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env, cwd=ROOT)
+    assert proc.stdout is not None and proc.stderr is not None
+    proc.stdout.close()
+    err = proc.stderr.read().decode()
+    assert proc.wait(timeout=60) == 141
+    assert "Traceback" not in err and "BrokenPipeError" not in err, err
