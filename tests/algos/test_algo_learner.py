@@ -115,6 +115,19 @@ def test_target_bootstraps_on_truncation_not_termination(algo: str) -> None:
     torch.testing.assert_close(z, expected)
 
 
+def test_n_step_transitions_bootstrap_with_their_own_discount() -> None:
+    """With Q' == 2.5: z = R + gamma^h * 2.5 (batch.discount holds gamma^h), R unless terminated."""
+    lr = learner(cfg(gamma=0.5))
+    with torch.no_grad():
+        lr.critic_target.mlp.net.out.weight.zero_()
+        lr.critic_target.mlp.net.out.bias.fill_(2.5)
+    batch = _batch([0.0, 0.0, 1.0], [1.75, 1.0, 3.0])._replace(
+        discount=torch.tensor([0.125, 0.5, 0.25]))
+    z = lr.td_target(batch)
+    torch.testing.assert_close(z, torch.tensor([1.75 + 0.125 * 2.5, 1.0 + 0.5 * 2.5, 3.0])
+                               .expand(3, 3))
+
+
 def test_reward_scale_applies_to_rewards_only() -> None:
     lr = learner(cfg(gamma=0.5, reward_scale=0.1))
     with torch.no_grad():

@@ -68,6 +68,24 @@ def test_truncation_stored_as_bootstrap_and_termination_as_terminal(tmp_path: Pa
     np.testing.assert_array_equal(term[1::2], [0, 0, 0, 0, 0])
 
 
+def test_n_step_transitions_stop_at_termination_and_at_the_round_end(tmp_path: Path) -> None:
+    cfg = tiny_cfg(episodes=2, num_envs=2, eval_interval=0, checkpoint_interval=0,
+                   warmup_steps=1000, n_step=2, gamma=0.5)
+    tr = Trainer(cfg, CountEnv, tmp_path / "run")
+    tr._round()
+    n, b = len(tr.buffer), tr.buffer
+    assert n == 10 and b.discount is not None  # one transition per (env, slot)
+    rows = sorted(zip(b.obs[:n, 0, 0].tolist(), b.next_obs[:n, 0, 0].tolist(),
+                      b.terminated[:n].tolist(), b.discount[:n].tolist(),
+                      b.rewards[:n, 0].tolist(), strict=True))
+    # (obs, next obs, terminated, gamma^h, R) with reward 1 per slot: R = 1.5 for h = 2
+    env0 = [(0, 2, 0, 0.25, 1.5), (1, 3, 1, 0.25, 1.5), (2, 3, 1, 0.5, 1.0),  # terminated at 3
+            (0, 2, 0, 0.25, 1.5), (1, 2, 0, 0.5, 1.0)]  # restarted; cut by the round's end
+    env1 = [(0, 2, 0, 0.25, 1.5), (1, 3, 0, 0.25, 1.5), (2, 4, 0, 0.25, 1.5),
+            (3, 5, 0, 0.25, 1.5), (4, 5, 0, 0.5, 1.0)]  # truncated at 5: bootstraps
+    assert rows == sorted(env0 + env1)
+
+
 def _final_params(trainer: Trainer) -> dict[str, torch.Tensor]:
     lr = trainer.learner
     out = {}
@@ -81,10 +99,11 @@ class Interrupt(Exception):
     pass
 
 
-def test_resume_is_bit_identical(tmp_path: Path, env_cfg: EnvConfig) -> None:
+@pytest.mark.parametrize("n_step", [1, 3])
+def test_resume_is_bit_identical(tmp_path: Path, env_cfg: EnvConfig, n_step: int) -> None:
     """Interrupted mid-round after a checkpoint, resumed from the run folder: the final weights,
     optimizer state and per-episode CSV equal those of the run done in one go."""
-    cfg = tiny_cfg(episodes=8, checkpoint_interval=2, noise={"kind": "ou"})
+    cfg = tiny_cfg(episodes=8, checkpoint_interval=2, noise={"kind": "ou"}, n_step=n_step)
     straight = Trainer(cfg, bssn_factory(env_cfg), tmp_path / "a", env_cfg)
     straight.train()
 

@@ -30,6 +30,7 @@ class Batch(NamedTuple):
     terminated: Tensor  # (W,) float 0/1
     state: Tensor | None  # (W, state_dim) when critics read the global state
     next_state: Tensor | None  # (W, state_dim)
+    discount: Tensor | None = None  # (W,) gamma^h of n-step transitions; None: gamma (n = 1)
 
 
 class ReplayBuffer:
@@ -40,7 +41,8 @@ class ReplayBuffer:
     """
 
     def __init__(self, capacity: int, num_agents: int, obs_dim: int, act_dim: int,
-                 state_dim: int | None, device: torch.device | str = "cpu") -> None:
+                 state_dim: int | None, device: torch.device | str = "cpu",
+                 discounts: bool = False) -> None:
         self.capacity, self.device = capacity, torch.device(device)
         m, c = num_agents, capacity
         f32: dict[str, Any] = {"dtype": torch.float32, "device": self.device}
@@ -53,6 +55,8 @@ class ReplayBuffer:
         self.next_state = (
             torch.zeros(c, state_dim, **f32) if state_dim else None
         )
+        # Each transition's own discount gamma^h, for n-step transitions (mcec.algos.nstep).
+        self.discount = torch.zeros(c, **f32) if discounts else None
         self.ptr = 0
         self.size = 0
 
@@ -62,9 +66,11 @@ class ReplayBuffer:
     def add(self, obs: NDArray[np.float32], actions: NDArray[Any], rewards: NDArray[Any],
             next_obs: NDArray[np.float32], terminated: NDArray[np.bool_],
             state: NDArray[np.float32] | None = None,
-            next_state: NDArray[np.float32] | None = None) -> None:
+            next_state: NDArray[np.float32] | None = None,
+            discount: NDArray[Any] | None = None) -> None:
         """Store B transitions given env-major: obs/next_obs (B, M, D), actions (B, M, A),
-        rewards (B, M), terminated (B,), state/next_state (B, S)."""
+        rewards (B, M), terminated (B,), state/next_state (B, S), discount (B,) where the buffer
+        keeps discounts."""
         b = obs.shape[0]
         idx = (self.ptr + torch.arange(b)) % self.capacity
         dev = self.device
@@ -82,6 +88,10 @@ class ReplayBuffer:
                 raise ValueError("this buffer stores global states: pass state and next_state")
             self.state[idx] = t(state)
             self.next_state[idx] = t(next_state)
+        if (discount is None) != (self.discount is None):
+            raise ValueError("pass discount exactly when the buffer keeps discounts (n_step > 1)")
+        if self.discount is not None and discount is not None:
+            self.discount[idx] = t(discount)
         self.ptr = (self.ptr + b) % self.capacity
         self.size = min(self.size + b, self.capacity)
 
@@ -98,7 +108,8 @@ class ReplayBuffer:
         nst = take(self.next_state) if self.next_state is not None else None
         return Batch(take(self.obs).transpose(0, 1), take(self.actions).transpose(0, 1),
                      take(self.rewards).transpose(0, 1), take(self.next_obs).transpose(0, 1),
-                     take(self.terminated), st, nst)
+                     take(self.terminated), st, nst,
+                     take(self.discount) if self.discount is not None else None)
 
     def state_dict(self) -> dict[str, Any]:
         """The filled part only (a checkpoint of a young run stays small)."""
@@ -106,7 +117,7 @@ class ReplayBuffer:
         out: dict[str, Any] = {"ptr": self.ptr, "size": n, "capacity": self.capacity}
         for name in ("obs", "next_obs", "actions", "rewards", "terminated"):
             out[name] = getattr(self, name)[:n].cpu().clone()
-        for name in ("state", "next_state"):
+        for name in ("state", "next_state", "discount"):
             arr = getattr(self, name)
             out[name] = arr[:n].cpu().clone() if arr is not None else None
         return out
@@ -117,9 +128,9 @@ class ReplayBuffer:
         n = int(d["size"])
         for name in ("obs", "next_obs", "actions", "rewards", "terminated"):
             getattr(self, name)[:n] = d[name].to(self.device)
-        for name in ("state", "next_state"):
+        for name in ("state", "next_state", "discount"):
             arr = getattr(self, name)
-            if (arr is None) != (d[name] is None):
+            if (arr is None) != (d.get(name) is None):
                 raise ValueError(f"buffer field {name!r}: stored and expected presence differ")
             if arr is not None:
                 arr[:n] = d[name].to(self.device)

@@ -177,6 +177,12 @@ class TrainConfig(_Frozen):
     actor_lr: float = Field(1e-4, gt=0, description="alpha (Table 1).")
     critic_lr: float = Field(1e-3, gt=0, description="beta (Table 1).")
     gamma: float = Field(0.95, ge=0, lt=1, description="Discount factor (Table 1).")
+    n_step: int = Field(
+        1, ge=1, le=32, description="Steps per stored transition: the target bootstraps after "
+        "n steps, z = s sum_{k<h} gamma^k r_{t+k} + gamma^h (1 - terminated) Q'(O_{t+h}, ...), "
+        "h = n or fewer where the episode ended first (mcec.algos.nstep). 1 is eq. 22; 3 and 5 "
+        "are the values of Rainbow and D4PG."
+    )
     tau: float = Field(0.01, gt=0, le=1, description="Soft-update coefficient, eq. (15) (Table 1).")
     buffer_size: int = Field(
         100_000, gt=0, description="Replay capacity D in transitions (Table 1)."

@@ -220,7 +220,8 @@ class Learner:
     @torch.no_grad()
     def td_target(self, batch: Batch) -> Tensor:
         """Eq. (22): z_j = s r_j + gamma (1 - terminated) Q'_j(O', mu'_1(o'_1), ..., mu'_M(o'_M)),
-        (M, W); with twin critics the minimum of the two target heads."""
+        (M, W); with twin critics the minimum of the two target heads. For n-step transitions
+        r_j is the discounted sum of h rewards and gamma is gamma^h (``batch.discount``)."""
         cfg = self.cfg
         next_a = self.actor_target(batch.next_obs)  # eq. 23, (M, W, A)
         if cfg.smoothing:  # target policy smoothing, clipped to the action bounds
@@ -231,7 +232,8 @@ class Learner:
         q_next = q_next.min(dim=0).values if cfg.twin_critics else q_next[0]
         # Bootstrap unless the episode *terminated*: a truncation at the step limit is not a
         # terminal state of the MDP, so its next value counts.
-        return cfg.reward_scale * batch.rewards + cfg.gamma * (1.0 - batch.terminated) * q_next
+        gamma = cfg.gamma if batch.discount is None else batch.discount  # gamma^h, n-step
+        return cfg.reward_scale * batch.rewards + gamma * (1.0 - batch.terminated) * q_next
 
     def _actor_step(self, batch: Batch, stats: dict[str, Tensor] | None = None) -> Tensor:
         cfg = self.cfg

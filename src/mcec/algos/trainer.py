@@ -40,6 +40,7 @@ from mcec.algos.features import NodeFeatures, hover_deadzone, hover_preimage, no
 from mcec.algos.learner import Learner
 from mcec.algos.logger import RunLogger
 from mcec.algos.noise import ExplorationNoise
+from mcec.algos.nstep import NStepAccumulator, Step, Transition
 from mcec.algos.policy import LearnedPolicy
 from mcec.algos.spec import AgentSpec, VecEnv, fingerprint_mismatch, space_fingerprint
 from mcec.algos.threads import configure_threads
@@ -118,7 +119,9 @@ class Trainer:
         uses_state = cfg.critic_scope == "joint" and cfg.critic_input == "state"
         self.buffer = ReplayBuffer(cfg.buffer_size, self.spec.num_agents, self.spec.obs_dim,
                                    self.spec.act_dim, self.spec.state_dim if uses_state else None,
-                                   cfg.device)
+                                   cfg.device, discounts=cfg.n_step > 1)
+        self.nstep = (NStepAccumulator(cfg.n_step, cfg.gamma, cfg.num_envs) if cfg.n_step > 1
+                      else None)
         self.rng = np.random.default_rng(s_explore)
         shape = (cfg.num_envs, self.spec.num_agents, self.spec.act_dim)
         total = cfg.episodes * self.episode_steps
@@ -248,11 +251,11 @@ class Trainer:
                                                                      term)
             # Store the *true* next observation (final_observation where an env just ended) and
             # only termination as terminal: truncation at the step limit bootstraps.
-            self.buffer.add(obs, actions, rewards, infos["final_observation"], term,
-                            state if store_state else None,
-                            infos["final_state"] if store_state else None)
-            self.env_steps += b
             done = infos["episode_done"]
+            self._store(Step(obs, actions, rewards, infos["final_observation"], term, done,
+                             state if store_state else None,
+                             infos["final_state"] if store_state else None))
+            self.env_steps += b
             if done.any():
                 self.noise.reset(done)
                 if self.guide is not None:
@@ -274,10 +277,25 @@ class Trainer:
                         sums[k] = sums[k] + v if k in sums else v
                         counts[k] = counts.get(k, 0) + 1
                 self.updates += max(due, 0)
+        if self.nstep is not None:  # the next round resets every env: a truncation
+            self._add(self.nstep.flush())
         self.rounds += 1
         stats = {k: float("nan") for k in STAT_KEYS}  # fixed CSV columns, NaN before learning
         stats.update({k: float(v) / counts[k] for k, v in sums.items()})
         return rows, stats
+
+    def _store(self, step: Step) -> None:
+        """Step t into the buffer: as it is, or as the n-step transitions complete at t."""
+        if self.nstep is None:
+            self.buffer.add(step.obs, step.actions, step.rewards, step.next_obs,
+                            step.terminated, step.state, step.next_state)
+            return
+        self._add(self.nstep.push(step))
+
+    def _add(self, transitions: list[Transition]) -> None:
+        for tr in transitions:
+            self.buffer.add(tr.obs, tr.actions, tr.rewards, tr.next_obs, tr.terminated,
+                            tr.state, tr.next_state, tr.discount)
 
     def _shaping(self, obs: np.ndarray, next_obs: np.ndarray, term: np.ndarray) -> np.ndarray:
         """(B, M) gamma Phi(o') - Phi(o), with Phi = 0 after a termination (Ng et al. 1999)."""
