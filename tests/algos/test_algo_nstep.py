@@ -17,7 +17,7 @@ def _step(t: int, rewards: list[float], term: list[bool], done: list[bool]) -> S
     b = len(rewards)
     obs = np.full((b, 1, 1), t, dtype=np.float32)
     return Step(obs, obs.astype(np.float64), np.array(rewards)[:, None], obs + 1,
-                np.array(term), np.array(done))
+                np.array(term), done=np.array(done))
 
 
 def test_three_step_returns_by_hand() -> None:

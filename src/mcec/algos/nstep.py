@@ -13,42 +13,35 @@ uncorrected n-step return those agents use, biased toward the behaviour policy a
 from __future__ import annotations
 
 from collections import deque
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import NDArray
 
 
 @dataclass(frozen=True)
-class Step:
-    """One batched env step, env-major: obs/next_obs (B, M, D), actions (B, M, A), rewards
-    (B, M), terminated and done (B,) bool, state/next_state (B, S) or None. ``next_obs`` is the
-    true next observation (the final one where an env ended); ``done`` is termination or
-    truncation (the env resets after it)."""
+class Transition:
+    """Transitions of some envs, env-major: obs/next_obs (K, M, D), actions (K, M, A), rewards
+    (K, M), terminated (K,) bool, state/next_state (K, S) or None. ``next_obs`` is the true next
+    observation (the final one where an env ended). For n-step transitions, rewards are the
+    discounted sums R and ``discount`` is gamma^h (K,)."""
 
     obs: NDArray[np.float32]
     actions: NDArray[np.float64]
     rewards: NDArray[np.float64]
     next_obs: NDArray[np.float32]
     terminated: NDArray[np.bool_]
-    done: NDArray[np.bool_]
     state: NDArray[np.float32] | None = None
     next_state: NDArray[np.float32] | None = None
+    discount: NDArray[np.float64] | None = None
 
 
 @dataclass(frozen=True)
-class Transition:
-    """n-step transitions of some envs, all of horizon h: the fields of :class:`Step` for those
-    envs, rewards the discounted sums R (K, M) and ``discount`` gamma^h (K,)."""
+class Step(Transition):
+    """One batched env step of all B envs, and ``done`` (B,): termination or truncation (the env
+    resets after it)."""
 
-    obs: NDArray[np.float32]
-    actions: NDArray[np.float64]
-    rewards: NDArray[np.float64]
-    next_obs: NDArray[np.float32]
-    terminated: NDArray[np.bool_]
-    discount: NDArray[np.float64]
-    state: NDArray[np.float32] | None
-    next_state: NDArray[np.float32] | None
+    done: NDArray[np.bool_] = field(kw_only=True)
 
 
 class NStepAccumulator:
@@ -109,6 +102,6 @@ class NStepAccumulator:
         return Transition(
             obs=first.obs[envs], actions=first.actions[envs], rewards=ret,
             next_obs=last.next_obs[envs], terminated=last.terminated[envs],
-            discount=np.full(int(envs.sum()), self.gamma**h),
             state=None if first.state is None else first.state[envs],
-            next_state=None if last.next_state is None else last.next_state[envs])
+            next_state=None if last.next_state is None else last.next_state[envs],
+            discount=np.full(int(envs.sum()), self.gamma**h))

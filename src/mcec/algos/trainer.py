@@ -252,9 +252,9 @@ class Trainer:
             # Store the *true* next observation (final_observation where an env just ended) and
             # only termination as terminal: truncation at the step limit bootstraps.
             done = infos["episode_done"]
-            self._store(Step(obs, actions, rewards, infos["final_observation"], term, done,
+            self._store(Step(obs, actions, rewards, infos["final_observation"], term,
                              state if store_state else None,
-                             infos["final_state"] if store_state else None))
+                             infos["final_state"] if store_state else None, done=done))
             self.env_steps += b
             if done.any():
                 self.noise.reset(done)
