@@ -79,7 +79,7 @@ class NetworkConfig(_Frozen):
         "(mcec.algos.features.SET_NODE_FEATURES), times pointer_prior; unnamed features start "
         "at 0. The default is the soft nearest-neediest rule; configs/train/maddpg-set-charge.yaml "
         "adds 'charging' (stay on the node being charged until it is full) and weighs energy "
-        "8x distance (docs/training.md, seventh round)."
+        "8x distance (docs/training-log.md, seventh round)."
     )
     set_embed: tuple[int, ...] = Field(
         (32,), min_length=1, description="features.kind: set only: widths of the shared "
