@@ -61,12 +61,12 @@ def _load(path: Path, chain: tuple[Path, ...]) -> dict[str, Any]:
     if data["name"] == base.get("name"):
         raise ConfigError(f"{path}: name: {data['name']!r} is the base's name; a sweep with a "
                           "base needs its own")
-    return merge(_relocate(base, base_path.parent, path.parent), data)
+    return merge(_relocate(base, base_path.parent), data)
 
 
-def _relocate(base: dict[str, Any], base_dir: Path, child_dir: Path) -> dict[str, Any]:
-    """The base with its relative preset paths (``preset``, ``grid.preset``) made to point at
-    the same files from the child's folder."""
+def _relocate(base: dict[str, Any], base_dir: Path) -> dict[str, Any]:
+    """The base with its relative preset paths (``preset``, ``grid.preset``) made absolute, so
+    they name the same files from the child's folder."""
 
     def move(preset: Any) -> Any:
         p = Path(preset) if isinstance(preset, str) else None
@@ -93,7 +93,7 @@ def merge(base: Mapping[str, Any], child: Mapping[str, Any]) -> dict[str, Any]:
         elif key == "train":
             out[key] = _merge_train(old, value)
         elif key in _FIELDWISE:
-            out[key] = {**flatten(old), **flatten(value)}
+            out[key] = _merge_entry(old, value)
         elif key in _BY_NAME:
             out[key] = {name: _merge_entry(old.get(name), entry) for name, entry in
                         {**old, **value}.items()}
@@ -103,6 +103,7 @@ def merge(base: Mapping[str, Any], child: Mapping[str, Any]) -> dict[str, Any]:
 
 
 def _merge_entry(old: Any, new: Any) -> Any:
+    """Two mappings merged field by field in dotted form; anything else: the new value."""
     if isinstance(old, Mapping) and isinstance(new, Mapping):
         return {**flatten(old), **flatten(new)}
     return new
