@@ -4,6 +4,7 @@ values, and a self-contained HTML that headless Chromium renders."""
 from __future__ import annotations
 
 import base64
+import itertools
 import os
 import shutil
 import subprocess
@@ -93,6 +94,29 @@ def test_table2_is_ours_beside_the_papers(report: Path, sweep_root: Path) -> Non
     assert np.isnan(row["paper_mean"])  # the paper has no NJNP
     kmeans = t2[(t2["method"] == "kmeans") & (t2["metric"] == "avg_residual_energy_j")]
     assert kmeans["paper_mean"].iloc[0] == 1350
+
+
+@pytest.mark.filterwarnings("ignore:Precision loss")  # a seed-independent side, in scipy's check
+def test_learned_methods_are_compared_over_training_seeds(report: Path,
+                                                         sweep_root: Path) -> None:
+    from scipy import stats
+
+    pairs = pd.read_csv(report / "comparisons.csv")
+    assert set(zip(pairs["method_a"], pairs["method_b"], strict=True)) == {("maddpg", "iddpg")}
+    row = pairs[pairs["metric"] == "episode_reward"].iloc[0]
+    df = load_results(sweep_root)
+    tiny = df[df["sweep"] == "tiny"]
+    a = tiny[tiny["method"] == "maddpg"]["episode_reward"].to_numpy()
+    b = tiny[tiny["method"] == "iddpg"]["episode_reward"].to_numpy()
+    assert row["diff"] == pytest.approx(a.mean() - b.mean())
+    assert row["p_welch"] == pytest.approx(stats.ttest_ind(a, b, equal_var=False).pvalue)
+    # Every split of the four run means into two pairs, as extreme as the observed one or more.
+    both = np.concatenate([a, b])
+    diffs = [both[list(k)].mean() - np.delete(both, list(k)).mean()
+             for k in itertools.combinations(range(4), 2)]
+    extreme = np.mean(np.abs(diffs) >= abs(a.mean() - b.mean()) - 1e-9)
+    assert row["p_permutation"] == pytest.approx(extreme)
+    assert "Learned methods compared" in (report / "report.md").read_text()
 
 
 def test_scaling_table_has_each_method_at_each_value(report: Path) -> None:

@@ -3,7 +3,8 @@ alone, gathered in ``report.md`` and a self-contained ``report.html``.
 
 Outputs (in ``folder/report`` by default): fig2..fig6 (PNG and PDF), fig6-training, fig3,
 animation.gif, scaling-*.png/pdf for grid sweeps, table2.csv (long: ours and the paper's),
-metrics.csv (complementary metrics), results.csv (the index), report.md, report.html.
+comparisons.csv (pairs of learned methods), metrics.csv (complementary metrics), results.csv
+(the index), report.md, report.html.
 """
 
 from __future__ import annotations
@@ -32,9 +33,12 @@ from mcec.report.figures import (
 from mcec.report.html import to_html
 from mcec.report.scaling import scaling_figure, tradeoff_figure
 from mcec.report.tables import (
+    COMPARE_NOTE,
     EXTRA_METRICS,
     TABLE2_METRICS,
     UNITS_NOTE,
+    comparison_display,
+    comparison_frame,
     display,
     num,
     stats_frame,
@@ -95,6 +99,11 @@ def _group_blocks(group: Group, out: Path, prefix: str, frames: int) -> list[Blo
         blocks.append(Table("Table 2: quantitative comparison (ours, and the paper's)",
                             display(t2, TABLE2_METRICS, paper=True),
                             f"{STATS_NOTE} {PAPER_NOTE} {UNITS_NOTE}"))
+    pairs = comparison_frame(group)
+    if not pairs.empty:
+        pairs.to_csv(out / f"{prefix}comparisons.csv", index=False)
+        blocks.append(Table("Learned methods compared", comparison_display(pairs),
+                            COMPARE_NOTE))
     blocks += _img(fig2_learning(group, out, prefix))
     blocks += _img(fig3_trajectories(group, out, prefix))
     blocks += _img(fig4_energy(group, out, prefix))

@@ -8,10 +8,13 @@ mean, sample standard deviation (ddof = 1) and the 95% Student-t interval of the
 
 from __future__ import annotations
 
+import math
+import warnings
 from collections.abc import Sequence
 
 import numpy as np
 import pandas as pd
+from scipy import stats as st
 
 from mcec.evaluation.stats import summarize
 
@@ -67,3 +70,82 @@ def band(unit_frame: pd.DataFrame, value: str, x: str) -> pd.DataFrame:
     g = unit_frame.groupby(["method", "kind", x], sort=False)[value]
     out = g.agg(mean="mean", std=lambda s: s.std(ddof=1), n="count").reset_index()
     return out.sort_values(["method", x], ignore_index=True)
+
+
+EXACT_PERMUTATIONS = 100_000
+"""Up to this many distinct splits the permutation test enumerates them all (6 + 6 units:
+924); beyond, it draws 9,999 with a fixed seed, so the report is the same on every build."""
+
+
+def compare(unit_frame: pd.DataFrame, values: Sequence[str],
+            methods: Sequence[str] | None = None) -> pd.DataFrame:
+    """Every pair of learned methods, per metric: the difference of their means over training
+    seeds, its Welch 95% interval, Welch's t test and a permutation test (exact up to
+    :data:`EXACT_PERMUTATIONS` splits).
+
+    Only learned methods are paired, since both sides then vary over the same unit (training
+    seeds); a heuristic's spread is over episodes, a different population.
+
+    Args:
+        unit_frame: rows of :func:`units`.
+        values: metric columns.
+        methods: learned methods in pair order (default: order of appearance); pair (a, b)
+            has a before b and ``diff = mean_a - mean_b``.
+
+    Returns:
+        Long frame: method_a, method_b, metric, n_a, n_b, mean_a, mean_b, diff, ci95_low,
+        ci95_high, t, df, p_welch, p_permutation (two-sided). t, df, the interval and p_welch
+        are NaN when a side has fewer than 2 seeds or neither side has any spread;
+        p_permutation is NaN with fewer than 2 seeds on a side.
+    """
+    learned = unit_frame[unit_frame["kind"] == "learned"]
+    order = list(methods) if methods is not None else list(dict.fromkeys(learned["method"]))
+    samples = {m: learned[learned["method"] == m] for m in order}
+    rows = []
+    for i, a in enumerate(order):
+        for b in order[i + 1:]:
+            for v in values:
+                xa = _finite(samples[a][v])
+                xb = _finite(samples[b][v])
+                if xa.size == 0 or xb.size == 0:
+                    continue
+                rows.append({"method_a": a, "method_b": b, "metric": v,
+                             **_two_sample(xa, xb)})
+    return pd.DataFrame(rows)
+
+
+def _finite(s: pd.Series) -> np.ndarray:
+    x = s.to_numpy(dtype=np.float64)
+    return x[np.isfinite(x)]
+
+
+def _constant(x: np.ndarray) -> bool:
+    """No spread beyond rounding (a survival rate of 1.0 on every seed, a throughput that
+    differs in the 15th digit): Welch's t is then undefined, not large."""
+    return bool(np.ptp(x) <= 1e-9 * max(1.0, float(np.abs(x).max())))
+
+
+def _two_sample(xa: np.ndarray, xb: np.ndarray) -> dict[str, float]:
+    """Welch's t test (``scipy.stats.ttest_ind(equal_var=False)``, df by Welch-Satterthwaite)
+    and a permutation test of the difference of means, both two-sided."""
+    diff = float(xa.mean() - xb.mean())
+    out = {"n_a": xa.size, "n_b": xb.size, "mean_a": float(xa.mean()),
+           "mean_b": float(xb.mean()), "diff": diff, "ci95_low": np.nan, "ci95_high": np.nan,
+           "t": np.nan, "df": np.nan, "p_welch": np.nan, "p_permutation": np.nan}
+    if xa.size < 2 or xb.size < 2:
+        return out
+    if not (_constant(xa) and _constant(xb)):
+        with warnings.catch_warnings():
+            # a side with no spread (the untrained prior is deterministic) is exact, not lost
+            warnings.filterwarnings("ignore", "Precision loss", RuntimeWarning)
+            welch = st.ttest_ind(xa, xb, equal_var=False)
+        ci = welch.confidence_interval(0.95)
+        out.update(t=float(welch.statistic), df=float(welch.df), p_welch=float(welch.pvalue),
+                   ci95_low=float(ci.low), ci95_high=float(ci.high))
+    exact = math.comb(xa.size + xb.size, xa.size) <= EXACT_PERMUTATIONS
+    res = st.permutation_test(
+        (xa, xb), lambda x, y, axis: np.mean(x, axis=axis) - np.mean(y, axis=axis),
+        permutation_type="independent", alternative="two-sided", vectorized=True,
+        n_resamples=np.inf if exact else 9_999, rng=np.random.default_rng(0))
+    out["p_permutation"] = float(res.pvalue)
+    return out

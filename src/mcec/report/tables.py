@@ -12,7 +12,7 @@ import pandas as pd
 from mcec.experiments import runfolder as rf
 from mcec.report import style
 from mcec.report.data import Group
-from mcec.report.stats import describe, units
+from mcec.report.stats import compare, describe, units
 
 TABLE2_METRICS = (
     ("episode_reward", "Cumulative reward", 1.0),
@@ -75,6 +75,59 @@ def stats_frame(group: Group, metrics: tuple[tuple[str, str, float], ...]) -> pd
         return pd.DataFrame()
     keys = [k for k, _, _ in metrics if k in ep]
     return describe(units(ep, keys), keys)
+
+
+COMPARE_METRICS = (
+    ("avg_residual_energy_j", "Avg residual energy (J)", 1.0),
+    ("survival_rate", "Survival rate (%)", 100.0),
+    ("min_residual_energy_j", "Min energy (J)", 1.0),
+    ("throughput_kbps", "Throughput (kbps)", 1.0),
+    ("episode_reward", "Cumulative reward", 1.0),
+)
+"""Metrics of the pairwise comparison of learned methods: the issue's two first."""
+
+COMPARE_NOTE = ("Each pair of learned methods, over their training seeds (each run first "
+                "averaged over its held-out episodes). Difference: mean of the first minus mean "
+                "of the second, with Welch's 95% interval. p: two-sided, Welch's t test and a "
+                "permutation test of the difference of means over every split of the seeds "
+                "(9,999 drawn ones beyond 100,000 splits; with 3 + 3 seeds p cannot go below "
+                "0.1). Heuristics are not paired: their "
+                "spread is over episodes, not training seeds.")
+
+
+def comparison_frame(group: Group,
+                     metrics: tuple[tuple[str, str, float], ...] = COMPARE_METRICS
+                     ) -> pd.DataFrame:
+    """Long frame of :func:`mcec.report.stats.compare` for the group's learned methods, in
+    the report's method order (raw units, survival as a fraction)."""
+    ep = group.episodes
+    if ep.empty:
+        return pd.DataFrame()
+    keys = [k for k, _, _ in metrics if k in ep]
+    learned = ep[ep["kind"] == "learned"]["method"].unique()
+    return compare(units(ep, keys), keys, style.ordered(learned))
+
+
+def comparison_display(long: pd.DataFrame,
+                       metrics: tuple[tuple[str, str, float], ...] = COMPARE_METRICS
+                       ) -> pd.DataFrame:
+    """One row per pair and metric, as strings."""
+    if long.empty:
+        return pd.DataFrame()
+    labels = {k: (lab, scale) for k, lab, scale in metrics}
+    rows = []
+    for r in long.itertuples():
+        lab, scale = labels.get(str(r.metric), (str(r.metric), 1.0))
+        ci = ("-" if math.isnan(r.ci95_low) else
+              f"[{num(r.ci95_low * scale)}, {num(r.ci95_high * scale)}]")
+        rows.append({"Pair": f"{style.label(str(r.method_a))} - {style.label(str(r.method_b))}",
+                     "Metric": lab, "Seeds": f"{r.n_a} + {r.n_b}",
+                     "Difference": num(r.diff * scale), "95% CI": ci,
+                     "Welch t (df)": "-" if math.isnan(r.t) else f"{r.t:.2f} ({r.df:.1f})",
+                     "p (Welch)": "-" if math.isnan(r.p_welch) else f"{r.p_welch:.3g}",
+                     "p (permutation)": ("-" if math.isnan(r.p_permutation)
+                                         else f"{r.p_permutation:.3g}")})
+    return pd.DataFrame(rows)
 
 
 def table2_frame(group: Group) -> pd.DataFrame:
