@@ -117,3 +117,21 @@ def test_stressed_preset_barely_supplies_the_demand() -> None:
     supply = cfg.scenario.num_uavs * cfg.charging.effective_power_w
     assert demand == pytest.approx(24.0) and supply == 45.0  # the paper: 4 W against 45 W
     assert (cfg.uav, cfg.charging, cfg.reward) == (paper.uav, paper.charging, paper.reward)
+
+
+def test_identity_neutral_fields_at_their_value_keep_earlier_ids(tiny_sweep: Path) -> None:
+    from mcec.experiments.spec import IDENTITY_NEUTRAL, RunSpec
+
+    assert (("train", "n_step"), 1) in IDENTITY_NEUTRAL
+    run = next(r.run for r in expand(*load_sweep(tiny_sweep)) if r.run.kind == "learned")
+    assert run.train is not None and run.train["n_step"] == 1
+    # A folder written before n_step existed has no such key in its run.yaml: same identity.
+    before = run.model_dump(mode="json")
+    del before["train"]["n_step"]
+    old = RunSpec.model_validate(before)
+    assert old.train is not None and "n_step" not in old.train
+    assert (old.run_id, old.training_id) == (run.run_id, run.training_id)
+    # Any other value is another run, and another training.
+    three = run.model_copy(update={"train": {**run.train, "n_step": 3}})
+    assert three.run_id != run.run_id and three.training_id != run.training_id
+    assert run.train["n_step"] == 1  # the dump the identity reads is not modified

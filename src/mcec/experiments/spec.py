@@ -8,6 +8,7 @@ YAML file that expands into runs: the Cartesian product of its ``grid`` (dotted 
 
 from __future__ import annotations
 
+import copy
 import hashlib
 import json
 from typing import Any, Literal
@@ -126,6 +127,29 @@ class SweepSpec(_Frozen):
         return v
 
 
+IDENTITY_NEUTRAL: tuple[tuple[tuple[str, ...], Any], ...] = (
+    (("train", "n_step"), 1),
+)
+"""(path in a run's dump, value): fields added after run folders existed, at the value that
+reproduces the runs made before the field. While a field has that value it is left out of the
+run identity, so adding it keeps the earlier folders valid; any other value is a new run.
+List a field here only once a run with it at that value has been checked bit for bit against
+the code before it (for ``n_step = 1``: weights, optimizer, buffer and RNG states of a 3-episode
+set-network training, docs/reproduce.md)."""
+
+
+def _identity(data: dict[str, Any]) -> str:
+    """Canonical JSON of a run's dump, without the identity-neutral fields at their value."""
+    data = copy.deepcopy(data)
+    for path, value in IDENTITY_NEUTRAL:
+        node: Any = data
+        for key in path[:-1]:
+            node = node.get(key) if isinstance(node, dict) else None
+        if isinstance(node, dict) and path[-1] in node and node[path[-1]] == value:
+            del node[path[-1]]
+    return json.dumps(data, sort_keys=True, separators=(",", ":"))
+
+
 class RunSpec(_Frozen):
     """One run, fully resolved: every config is the validated model's JSON dump, so the spec
     pickles to any worker and hashes to a stable identity."""
@@ -152,11 +176,10 @@ class RunSpec(_Frozen):
         """First 12 hex digits of the SHA-256 of the canonical JSON of this spec, without
         ``shared_training``: it follows from method, seed, train and train_env, and whether a
         training is shared depends on the other runs of the sweep, which must not change a
-        run's identity."""
+        run's identity; nor the fields of :data:`IDENTITY_NEUTRAL` at their neutral value."""
         data = self.model_dump(mode="json")
         del data["shared_training"]
-        text = json.dumps(data, sort_keys=True, separators=(",", ":"))
-        return hashlib.sha256(text.encode()).hexdigest()[:12]
+        return hashlib.sha256(_identity(data).encode()).hexdigest()[:12]
 
     @property
     def training_id(self) -> str | None:
@@ -166,8 +189,8 @@ class RunSpec(_Frozen):
             return None
         data = {"method": self.method, "seed": self.seed, "train": self.train,
                 "train_env": self.train_env}
-        text = json.dumps(data, sort_keys=True, separators=(",", ":"))
-        return f"{self.method}-s{self.seed}-{hashlib.sha256(text.encode()).hexdigest()[:12]}"
+        digest = hashlib.sha256(_identity(data).encode()).hexdigest()[:12]
+        return f"{self.method}-s{self.seed}-{digest}"
 
     @property
     def run_id(self) -> str:
