@@ -129,6 +129,37 @@ def test_never_sensed_nodes_rank_neediest_and_batches_match_single_rows() -> Non
     np.testing.assert_allclose(out[1], feats(torch.as_tensor(seen)).numpy())
 
 
+def test_energy_estimate_drains_old_readings_by_hand() -> None:
+    cfg = _cfg()
+    # Paper preset: 0.05-0.15 W, 6.4 s slots, T = 500, E_cap = 800 J: 0.1 W x 3200 s = 320 J
+    # per unit of age, 0.4 E_cap.
+    feats = NodeFeatures.for_env(cfg, k_nearest=0, k_neediest=3, energy_estimate=True)
+    assert feats.drain == pytest.approx(0.4)
+    # Node 0 read at 0.5 a quarter episode ago (0.5 - 0.1), node 1 dead on a fresh reading,
+    # node 2 read at 0.2 three quarters ago (0.2 - 0.3, clipped to 0; not known dead, which
+    # takes a fresh reading of 0).
+    raw = _obs(cfg, (0.5, 0.4), energy=[0.5, 0.0, 0.2], age=[0.25, 0.0, 0.75],
+               dx=[0.1, 0.01, -0.2], dy=[0.0, 0.0, 0.3], team=[0.0, 0.0])
+    rows = feats.nodes(torch.as_tensor(raw)).numpy()
+    np.testing.assert_allclose(rows[:, 5], [0.4, 0.0, 0.0], atol=1e-6)
+    np.testing.assert_allclose(rows[:, 6], [0.25, 0.0, 0.75])  # ages as observed
+    # Neediest first: node 2 (estimated 0), node 0 (0.4), and the dead node 1 last; node 2's
+    # estimate of 0 does not make it dead.
+    k = len(NODE_FEATURES)
+    out = feats(torch.as_tensor(raw)).numpy()[-3 * k:].reshape(3, k)
+    np.testing.assert_allclose(out[:, 2], [-0.2, 0.1, 0.01], atol=1e-6)
+    _, nodes, _ = feats.set_view(torch.as_tensor(raw))
+    np.testing.assert_array_equal(nodes[:, 7].numpy(), [0.0, 1.0, 0.0])  # dead
+    # Without the option (and with every age 0, as under global_nodes) the reading itself.
+    plain = NodeFeatures.for_env(cfg, k_nearest=0, k_neediest=3).nodes(torch.as_tensor(raw))
+    np.testing.assert_allclose(plain[:, 5].numpy(), [0.5, 0.0, 0.2])
+    fresh = _obs(cfg, (0.5, 0.4), **NODES)
+    torch.testing.assert_close(feats(torch.as_tensor(fresh)),
+                               NodeFeatures.for_env(cfg, 0, 3)(torch.as_tensor(fresh)))
+    assert make_features(tiny_cfg(features=FeatureConfig(kind="set", energy_estimate=True)),
+                         cfg).drain == pytest.approx(0.4)  # type: ignore[union-attr]
+
+
 def test_features_do_not_depend_on_the_node_order() -> None:
     cfg = _cfg()
     feats = NodeFeatures.for_env(cfg, k_nearest=2, k_neediest=2)

@@ -144,6 +144,13 @@ class FeatureConfig(_Frozen):
         "no weight depends on N or M and all UAVs share the networks, so a policy trained on "
         "one network size runs on others (docs/beyond.md); k_nearest and k_neediest unused."
     )
+    energy_estimate: bool = Field(
+        False, description="egocentric and set: a node's energy feature is its reading less "
+        "the middle of the consumption range for every slot since the reading, at least 0: "
+        "the estimate the heuristics use under information.model local (docs/model.md). "
+        "False: the reading as observed. With observation.global_nodes every age is 0 and "
+        "both are the same; a node never sensed reads 0 either way."
+    )
     k_nearest: int = Field(4, ge=0, description="Nearest nodes listed, nearest first.")
     k_neediest: int = Field(4, ge=0, description="Lowest-energy live nodes listed, lowest first.")
     critic: bool = Field(

@@ -29,7 +29,8 @@ from mcec.config import EnvConfig
 
 NODE_FEATURES = ("reach_x", "reach_y", "dx", "dy", "dist", "energy", "age")
 """Per selected node: the velocity command that reaches it, (dx, dy) / max(dist, reach), then
-its offset and distance / L, energy / E_cap and reading age / T as observed."""
+its offset and distance / L, energy / E_cap (as observed, or the estimate of
+``features.energy_estimate``) and reading age / T as observed."""
 SET_NODE_FEATURES = (*NODE_FEATURES, "dead", "team_dist", "team_closer", "charging")
 """Per node of the set view (:meth:`NodeFeatures.set_view`): :data:`NODE_FEATURES`, then 1 for a
 node known to be dead, the distance / L from the node to the nearest teammate (sqrt 2 without
@@ -126,10 +127,14 @@ class NodeFeatures(nn.Module):
             or node positions (``absolute``).
         radius_m: the charging radius, m (the set view's ``charging`` feature); None: no node
             is ever in range.
+        energy_drain: what a node is assumed to lose per unit of reading age (age is slots
+            since the reading / T), as a fraction of E_cap; its energy feature is then
+            ``max(reading - energy_drain * age, 0)``. 0: the reading itself.
     """
 
     def __init__(self, layout: dict[str, slice], area_m: float, reach_m: float, relative: bool,
-                 k_nearest: int, k_neediest: int, radius_m: float | None = None) -> None:
+                 k_nearest: int, k_neediest: int, radius_m: float | None = None,
+                 energy_drain: float = 0.0) -> None:
         super().__init__()
         n = layout["energy"].stop - layout["energy"].start
         if not 0 <= k_nearest <= n or not 0 <= k_neediest <= n:
@@ -140,6 +145,9 @@ class NodeFeatures(nn.Module):
         self.fine = area_m / reach_m
         self.relative, self.k_near, self.k_need = relative, k_nearest, k_neediest
         self.radius = -1.0 if radius_m is None else radius_m / area_m  # in units of L
+        if energy_drain < 0:
+            raise ValueError(f"features: energy_drain {energy_drain} must be >= 0")
+        self.drain = energy_drain
         self.head = layout["depot"].stop  # position, battery, depot: the entries before nodes
         team = layout["teammates"]
         self.team_dim = team.stop - team.start
@@ -150,10 +158,13 @@ class NodeFeatures(nn.Module):
     def with_rows(self, k_nearest: int, k_neediest: int) -> NodeFeatures:
         """The same geometry with other listed-row counts."""
         return NodeFeatures(self.layout, 1.0, self.reach, self.relative, k_nearest, k_neediest,
-                            None if self.radius < 0 else self.radius)
+                            None if self.radius < 0 else self.radius, self.drain)
 
     @classmethod
-    def for_env(cls, env_cfg: EnvConfig, k_nearest: int, k_neediest: int) -> NodeFeatures:
+    def for_env(cls, env_cfg: EnvConfig, k_nearest: int, k_neediest: int,
+                energy_estimate: bool = False) -> NodeFeatures:
+        """The features of this env; ``energy_estimate``: drain at the middle of the
+        consumption range, as :meth:`mcec.sim.information.Knowledge.view` estimates."""
         from mcec.sim.observation import observation_layout
 
         reach = env_cfg.uav.max_speed_mps * env_cfg.scenario.slot_s
@@ -161,8 +172,14 @@ class NodeFeatures(nn.Module):
         # Per-UAV radii: the features do not know the agent, so the largest (a UAV with a
         # smaller one sees a node as in range a little early).
         radius = max(ch.radii_m) if ch.radii_m else ch.radius_m
+        drain = 0.0
+        if energy_estimate:
+            nc, sc = env_cfg.nodes, env_cfg.scenario
+            watts = 0.5 * (nc.consumption_min_w + nc.consumption_max_w)
+            drain = watts * sc.slot_s * sc.episode_steps / nc.capacitor_j
         return cls(observation_layout(env_cfg), env_cfg.scenario.area_size_m, reach,
-                   env_cfg.observation.node_frame == "relative", k_nearest, k_neediest, radius)
+                   env_cfg.observation.node_frame == "relative", k_nearest, k_neediest, radius,
+                   drain)
 
     def nodes(self, obs: Tensor) -> Tensor:
         """(..., N, 7) rows of :data:`NODE_FEATURES` for every node, in observation order."""
@@ -172,8 +189,15 @@ class NodeFeatures(nn.Module):
             dx, dy = dx - obs[..., 0:1], dy - obs[..., 1:2]
         dist = torch.sqrt(dx * dx + dy * dy)
         den = dist.clamp(min=self.reach)
-        return torch.stack([dx / den, dy / den, dx, dy, dist, obs[..., lay["energy"]],
-                            obs[..., lay["age"]]], dim=-1)
+        energy, age = obs[..., lay["energy"]], obs[..., lay["age"]]
+        if self.drain:
+            energy = (energy - self.drain * age).clamp(min=0.0)
+        return torch.stack([dx / den, dy / den, dx, dy, dist, energy, age], dim=-1)
+
+    def _dead(self, obs: Tensor) -> Tensor:
+        """(..., N) bool: known dead, a fresh reading (age < 1) of 0. Read from the observation,
+        not the estimate, which reaches 0 on any old enough reading."""
+        return (obs[..., self.layout["energy"]] <= 0) & (obs[..., self.layout["age"]] < 1)
 
     def set_view(self, obs: Tensor) -> tuple[Tensor, Tensor, Tensor]:
         """The observation as sets, for :mod:`mcec.algos.set_networks`: (..., obs_dim) ->
@@ -186,8 +210,8 @@ class NodeFeatures(nn.Module):
         Nothing here depends on N or M beyond the set sizes.
         """
         rows = self.nodes(obs)
-        energy, age = rows[..., 5], rows[..., 6]
-        dead = ((energy <= 0) & (age < 1)).to(rows.dtype)
+        energy = rows[..., 5]
+        dead = self._dead(obs).to(rows.dtype)
         lead = obs.shape[:-1]
         team = obs[..., self.layout["teammates"]].unflatten(-1, (self.team_dim // 2, 2))
         if self.team_dim:
@@ -213,14 +237,14 @@ class NodeFeatures(nn.Module):
 
     def forward(self, obs: Tensor) -> Tensor:
         rows = self.nodes(obs)
-        energy, age, dist = rows[..., 5], rows[..., 6], rows[..., 4]
+        energy, dist = rows[..., 5], rows[..., 4]
         parts = [obs[..., : self.head]]
         if self.team_dim:
             team = obs[..., self.layout["teammates"]]
             parts += [team, (team * self.fine).clamp(-1.0, 1.0)]
         lead = rows.shape[:-2]
         for k, key in ((self.k_near, dist),
-                       (self.k_need, energy + 2.0 * ((energy <= 0) & (age < 1)))):
+                       (self.k_need, energy + 2.0 * self._dead(obs))):
             if k:
                 idx = torch.topk(key, k, dim=-1, largest=False, sorted=True).indices
                 width = rows.shape[-1]

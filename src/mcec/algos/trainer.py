@@ -66,9 +66,11 @@ def make_features(cfg: TrainConfig, env_cfg: EnvConfig | None) -> NodeFeatures |
                          "(0, raw, null, 0)")
     if cfg.features.kind == "raw" or env_cfg is None:
         return None
+    est = cfg.features.energy_estimate
     if cfg.features.kind == "set":  # the set view reads every node: nothing is listed
-        return NodeFeatures.for_env(env_cfg, 0, 0)
-    return NodeFeatures.for_env(env_cfg, cfg.features.k_nearest, cfg.features.k_neediest)
+        return NodeFeatures.for_env(env_cfg, 0, 0, energy_estimate=est)
+    return NodeFeatures.for_env(env_cfg, cfg.features.k_nearest, cfg.features.k_neediest,
+                                energy_estimate=est)
 
 
 def round_seed(seed: int, round_index: int, num_envs: int) -> int:

@@ -129,13 +129,14 @@ class SweepSpec(_Frozen):
 
 IDENTITY_NEUTRAL: tuple[tuple[tuple[str, ...], Any], ...] = (
     (("train", "n_step"), 1),
+    (("train", "features", "energy_estimate"), False),
 )
 """(path in a run's dump, value): fields added after run folders existed, at the value that
 reproduces the runs made before the field. While a field has that value it is left out of the
 run identity, so adding it keeps the earlier folders valid; any other value is a new run.
 List a field here only once a run with it at that value has been checked bit for bit against
-the code before it (for ``n_step = 1``: weights, optimizer, buffer and RNG states of a 3-episode
-set-network training, docs/reproduce.md)."""
+the code before it (weights, optimizer, buffer and RNG states of a 3-episode set-network
+training, docs/reproduce.md)."""
 
 
 def _identity(data: dict[str, Any]) -> str:
