@@ -5,8 +5,9 @@
 # local critic little that MADDPG's joint critic adds; here only the joint critic sees where the
 # teammates are, through their observations. What it shows instead (docs/training-log.md, tenth
 # round): the shared set actor cannot tell UAVs apart once they stand on the same spot, and the
-# charging prior sends all three to the same first node, so they fly as one stack. About 2 h 15
-# min on 2 cores (4 workers' worth of trainings run two at a time).
+# charging prior sends all three to the same first node, so they fly as one stack. 12 trainings
+# of about 1,350 s each with two at a time: about 2 h 20 min on 2 cores (it ran as two sweeps
+# side by side, seeds 0-2 and 3-5, in 2 h 9 min).
 #   mcec sweep configs/sweeps/charge-kl-local.yaml --workers 2
 #   mcec report runs/sweeps/charge-kl-local
 base: charge-kl.yaml
