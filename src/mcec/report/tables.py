@@ -77,22 +77,20 @@ def stats_frame(group: Group, metrics: tuple[tuple[str, str, float], ...]) -> pd
     return describe(units(ep, keys), keys)
 
 
-COMPARE_METRICS = (
-    ("avg_residual_energy_j", "Avg residual energy (J)", 1.0),
-    ("survival_rate", "Survival rate (%)", 100.0),
-    ("min_residual_energy_j", "Min energy (J)", 1.0),
-    ("throughput_kbps", "Throughput (kbps)", 1.0),
-    ("episode_reward", "Cumulative reward", 1.0),
-)
-"""Metrics of the pairwise comparison of learned methods: the issue's two first."""
+_METRIC_ROWS = {row[0]: row for row in (*TABLE2_METRICS, *EXTRA_METRICS)}
+COMPARE_METRICS = tuple(_METRIC_ROWS[k] for k in (
+    "avg_residual_energy_j", "survival_rate", "min_residual_energy_j", "throughput_kbps",
+    "episode_reward"))
+"""Metrics of the pairwise comparison of learned methods (Table 2's and the complementary
+metrics' rows), the issue's two first."""
 
 COMPARE_NOTE = ("Each pair of learned methods, over their training seeds (each run first "
                 "averaged over its held-out episodes). Difference: mean of the first minus mean "
                 "of the second, with Welch's 95% interval. p: two-sided, Welch's t test and a "
                 "permutation test of the difference of means over every split of the seeds "
                 "(9,999 drawn ones beyond 100,000 splits; with 3 + 3 seeds p cannot go below "
-                "0.1). Heuristics are not paired: their "
-                "spread is over episodes, not training seeds.")
+                "0.1). Heuristics are not paired: their spread is over episodes, not training "
+                "seeds.")
 
 
 def comparison_frame(group: Group,
@@ -106,6 +104,10 @@ def comparison_frame(group: Group,
     keys = [k for k, _, _ in metrics if k in ep]
     learned = ep[ep["kind"] == "learned"]["method"].unique()
     return compare(units(ep, keys), keys, style.ordered(learned))
+
+
+def _p(v: float) -> str:
+    return "-" if math.isnan(v) else f"{v:.3g}"
 
 
 def comparison_display(long: pd.DataFrame,
@@ -124,9 +126,7 @@ def comparison_display(long: pd.DataFrame,
                      "Metric": lab, "Seeds": f"{r.n_a} + {r.n_b}",
                      "Difference": num(r.diff * scale), "95% CI": ci,
                      "Welch t (df)": "-" if math.isnan(r.t) else f"{r.t:.2f} ({r.df:.1f})",
-                     "p (Welch)": "-" if math.isnan(r.p_welch) else f"{r.p_welch:.3g}",
-                     "p (permutation)": ("-" if math.isnan(r.p_permutation)
-                                         else f"{r.p_permutation:.3g}")})
+                     "p (Welch)": _p(r.p_welch), "p (permutation)": _p(r.p_permutation)})
     return pd.DataFrame(rows)
 
 
