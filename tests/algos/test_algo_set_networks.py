@@ -382,3 +382,76 @@ def test_set_actor_with_egocentric_critics() -> None:
     x, a = learner.critic_input(obs, torch.zeros(3, 4, 3), None)
     assert x.shape == (4, 3 * learner.critic_features.out_dim) and a.shape == (4, 9)
     assert learner.critic(x, a).shape == (1, 3, 4)
+
+
+def _per_uav(cfg: EnvConfig, m: int, head: str = "mlp") -> SetActor:
+    return SetActor(NodeFeatures.for_env(cfg, 0, 0), 3, (16,), (8,), activation="relu",
+                    final_init=0.5, generator=torch.Generator().manual_seed(4), head=head,
+                    prior=1.0, groups=m)
+
+
+@pytest.mark.parametrize("head", ["mlp", "pointer"])
+def test_per_uav_set_actor_is_m_shared_actors_side_by_side(head: str) -> None:
+    cfg = _env(n=6, m=3)
+    actor = _per_uav(cfg, 3, head)
+    obs = _random_obs(cfg, 3, 4, seed=1)
+    a = actor(obs)
+    for j in range(3):
+        one = _actor(cfg, head)
+        one.load_state_dict({k: v[j:j + 1] for k, v in actor.state_dict().items()})
+        torch.testing.assert_close(one(obs[j:j + 1]), a[j:j + 1])
+    # the pointer prior is the same for every UAV; the learned weights start apart
+    if head == "pointer":
+        w = actor.prior.weight
+        assert torch.equal(w[0], w[1]) and torch.equal(w[0], w[2])
+    assert not torch.equal(actor.out.weight[0], actor.out.weight[1])
+
+
+def test_per_uav_set_actor_breaks_the_tie_of_co_located_uavs() -> None:
+    cfg = _env(n=6, m=3)
+    same = _random_obs(cfg, 3, 2, seed=1)[:1].expand(3, -1, -1)  # three UAVs, one observation
+    shared = _actor(cfg, "mlp")(same)
+    assert torch.equal(shared[0], shared[1]) and torch.equal(shared[0], shared[2])
+    apart = _per_uav(cfg, 3)(same)
+    assert not torch.allclose(apart[0], apart[1]) and not torch.allclose(apart[1], apart[2])
+
+
+def test_per_uav_set_actor_fits_any_n_but_only_its_m(tmp_path: Path) -> None:
+    actor = _per_uav(_env(n=6, m=3), 3, "pointer")
+    big = _env(n=24, m=3)
+    moved = _per_uav(big, 3, "pointer")
+    moved.load_state_dict(actor.state_dict())
+    assert moved(_random_obs(big, 3, 2, seed=0)).shape == (3, 2, 3)
+    with pytest.raises(ValueError, match=r"one network per UAV for 3 UAVs.*has 2"):
+        actor(_random_obs(_env(n=6, m=2), 2, 2, seed=0))
+    env_cfg = _env(n=6, m=2)
+    cfg = tiny_cfg(episodes=2, hover_deadzone=0.1, features=SET, eval_interval=0,
+                   network=NetworkConfig(actor_hidden=(16,), critic_hidden=(16,),
+                                         actor_head="pointer", set_embed=(8,),
+                                         set_actor="per_uav"), env_overrides={})
+    Trainer(cfg, bssn_factory(env_cfg), tmp_path / "run", env_cfg).train()
+    assert load_policy(tmp_path / "run", _env(n=12, m=2)) is not None
+    with pytest.raises(CheckpointError, match="num_agents: checkpoint 2, env 3"):
+        load_policy(tmp_path / "run", _env(n=6, m=3))
+
+
+def test_per_uav_set_actor_needs_set_features() -> None:
+    with pytest.raises(ValueError, match=r"set_actor: per_uav needs features\.kind: set"):
+        TrainConfig(network=NetworkConfig(set_actor="per_uav"))
+
+
+def test_per_uav_set_learner_moves_each_uav_s_actor() -> None:
+    env_cfg = _env(n=5, m=3)
+    cfg = TrainConfig(algo="maddpg", features=SET, batch_size=8, warmup_steps=8, buffer_size=64,
+                      network=NetworkConfig(actor_hidden=(8,), critic_hidden=(8,),
+                                            actor_head="pointer", set_embed=(4,),
+                                            set_actor="per_uav"))
+    learner = _learner(cfg, env_cfg)
+    assert isinstance(learner.actor, SetActor) and learner.actor.groups == 3
+    from mcec.bench.train import played_buffer
+
+    buf = played_buffer(BSSNVecEnv(env_cfg, 4), 4)
+    w0 = learner.actor.out.weight.detach().clone()
+    learner.update(buf.sample(8, learner.gen))
+    moved = (learner.actor.out.weight.detach() - w0).flatten(1).abs().amax(dim=1)
+    assert torch.all(moved > 0)  # every UAV's own network took a step

@@ -135,3 +135,12 @@ def test_identity_neutral_fields_at_their_value_keep_earlier_ids(tiny_sweep: Pat
     three = run.model_copy(update={"train": {**run.train, "n_step": 3}})
     assert three.run_id != run.run_id and three.training_id != run.training_id
     assert run.train["n_step"] == 1  # the dump the identity reads is not modified
+    # The same for every listed field: at its value it leaves the id, at another it changes it.
+    for path, value in IDENTITY_NEUTRAL:
+        at = run.model_dump(mode="json")
+        node = at
+        for key in path[:-1]:
+            node = node[key]
+        assert node[path[-1]] == value, path  # the default is the neutral value
+        del node[path[-1]]
+        assert RunSpec.model_validate(at).run_id == run.run_id, path

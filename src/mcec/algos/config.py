@@ -44,6 +44,14 @@ class NetworkConfig(_Frozen):
         False, description="One actor and one critic for all UAVs, with a one-hot agent id "
         "appended to their inputs (the paper has one network per UAV: False)."
     )
+    set_actor: Literal["shared", "per_uav"] = Field(
+        "shared", description="features.kind: set only. shared: one set actor for all UAVs, so "
+        "a policy fits every N and M; UAVs on one spot with the same observation act alike, "
+        "and without teammates in view (the paper's o_j) they fly as one stack "
+        "(docs/training-log.md, tenth round). per_uav: one set actor per UAV (stacked weights, "
+        "initialised apart, the same pointer prior), as the paper's one network per UAV: any "
+        "N, this M only."
+    )
     final_layer_init: float = Field(
         3e-3, gt=0, description="Output layers start uniform in +-this (DDPG, Lillicrap et al.)."
     )
@@ -360,6 +368,10 @@ class TrainConfig(_Frozen):
         if self.prior_kl > 0 and not (self.set_networks and self.network.actor_head == "pointer"):
             raise ValueError("prior_kl: needs features.kind: set and network.actor_head: pointer "
                              "(it compares the pointer's softmax over the nodes)")
+        if self.network.set_actor == "per_uav" and not self.set_networks:
+            raise ValueError("network.set_actor: per_uav needs features.kind: set (the "
+                             "fixed-length actors are one network per UAV already unless "
+                             "network.share_parameters)")
         need = max(self.batch_size, self.warmup_steps, self.num_envs)
         if self.buffer_size < need:
             raise ValueError(

@@ -29,7 +29,8 @@ def make_actor(cfg: TrainConfig, spec: AgentSpec, features: NodeFeatures | None,
                         temperature=net.pointer_temperature, prior=net.pointer_prior,
                         prior_weights=net.pointer_prior_weights,
                         straight_through=net.pointer_mode == "straight_through",
-                        hover=cfg.hover_deadzone)
+                        hover=cfg.hover_deadzone,
+                        groups=spec.num_agents if net.set_actor == "per_uav" else 1)
     return Actor(spec.num_agents, spec.obs_dim, spec.act_dim, net.actor_hidden,
                  shared=net.share_parameters, activation=net.activation,
                  final_init=net.final_layer_init, generator=generator, features=features,

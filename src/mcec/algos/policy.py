@@ -103,8 +103,9 @@ def load_policy(path: str | Path, env_cfg: EnvConfig | None = None) -> LearnedPo
     With ``env_cfg``, the checkpoint's spaces are checked against that environment and a mismatch
     raises :class:`~mcec.algos.checkpoint.CheckpointError`; without it the policy carries the
     training env config in ``policy.env_config`` (None for a non-BSSN env). A policy of set
-    networks (``features.kind: set``) runs on any N and M: for it, only the action space and the
-    observation options must match, and the actor is built for ``env_cfg``.
+    networks (``features.kind: set``) runs on any N and M (any N only, with
+    ``network.set_actor: per_uav``): for it, only the action space and the observation options
+    must match, and the actor is built for ``env_cfg``.
     """
     best = Path(path) / "checkpoints" / BEST
     ckpt = best if Path(path).is_dir() and best.is_file() else resolve_checkpoint(Path(path))
@@ -120,7 +121,9 @@ def load_policy(path: str | Path, env_cfg: EnvConfig | None = None) -> LearnedPo
         actual = space_fingerprint(BSSNVecEnv(env_cfg, 1))
         diff = fingerprint_mismatch(payload["spaces"], actual)
         if transfer:
-            diff = [d for d in diff if d.partition(":")[0] not in TRANSFERABLE]
+            free = (TRANSFERABLE if cfg.network.set_actor == "shared"
+                    else TRANSFERABLE - {"num_agents"})  # one actor per UAV: any N, this M
+            diff = [d for d in diff if d.partition(":")[0] not in free]
         if diff:
             hint = ""
             if trained_on is not None:

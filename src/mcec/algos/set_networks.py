@@ -88,6 +88,10 @@ class SetEncoder(nn.Module):
 class SetActor(nn.Module):
     """mu(o_j) for every UAV j with one shared set network: (M, B, obs_dim) -> (M, B, A).
 
+    With ``groups`` = M, each UAV has a set network of its own (stacked weights, initialised
+    apart, the prior alike): still any N, but only this M. UAVs on one spot with the same
+    observation then need not act alike (``network.set_actor: per_uav``).
+
     Context c = MLP(own entries, pool(node embeddings), pool(teammate embeddings)), widths
     ``hidden``. Heads, as :class:`mcec.algos.networks.Actor`'s:
 
@@ -115,32 +119,35 @@ class SetActor(nn.Module):
                  generator: torch.Generator, head: str = "mlp",
                  temperature: float = 1.0, prior: float = 0.0,
                  prior_weights: Mapping[str, float] | None = None,
-                 straight_through: bool = False, hover: float = 0.0) -> None:
+                 straight_through: bool = False, hover: float = 0.0, groups: int = 1) -> None:
         super().__init__()
+        if groups < 1:
+            raise ValueError(f"groups must be at least 1, got {groups}")
         if head not in ("mlp", "pointer"):
             raise ValueError(f"unknown actor head {head!r} (mlp or pointer)")
         if head == "pointer" and act_dim < 2:
             raise ValueError("actor head 'pointer' needs a horizontal velocity action")
         self.features, self.head, self.temperature = features, head, temperature
-        self.straight_through, self.hover = straight_through, hover
-        self.nodes = SetEncoder(1, len(SET_NODE_FEATURES), OWN, embed, activation, generator)
-        self.team = SetEncoder(1, len(TEAM_FEATURES), 0, embed, activation, generator)
+        self.straight_through, self.hover, self.groups = straight_through, hover, groups
+        g = groups
+        self.nodes = SetEncoder(g, len(SET_NODE_FEATURES), OWN, embed, activation, generator)
+        self.team = SetEncoder(g, len(TEAM_FEATURES), 0, embed, activation, generator)
         d = self.nodes.out_dim
         ctx_widths = list(hidden) or [d]
-        self.ctx = SetEncoder(1, OWN + 4 * d, 0, ctx_widths, activation, generator)
+        self.ctx = SetEncoder(g, OWN + 4 * d, 0, ctx_widths, activation, generator)
         c = self.ctx.out_dim
         tanh_out = act_dim - 2 if head == "pointer" else act_dim
-        self.out = StackedLinear(1, c, tanh_out, generator, init_scale=final_init)
+        self.out = StackedLinear(g, c, tanh_out, generator, init_scale=final_init)
         if head == "pointer":
-            self.key = StackedLinear(1, d, d, generator, fan_in=d + c)
-            self.query = StackedLinear(1, c, d, generator, bias=False, fan_in=d + c)
-            self.score = StackedLinear(1, d, 1, generator, init_scale=final_init, bias=False)
-            self.prior = StackedLinear(1, len(SET_NODE_FEATURES), 1, generator, bias=False)
+            self.key = StackedLinear(g, d, d, generator, fan_in=d + c)
+            self.query = StackedLinear(g, c, d, generator, bias=False, fan_in=d + c)
+            self.score = StackedLinear(g, d, 1, generator, init_scale=final_init, bias=False)
+            self.prior = StackedLinear(g, len(SET_NODE_FEATURES), 1, generator, bias=False)
             with torch.no_grad():
                 self.prior.weight.zero_()
                 weights = DEFAULT_PRIOR_WEIGHTS if prior_weights is None else prior_weights
                 for name, w in weights.items():
-                    self.prior.weight[0, SET_NODE_FEATURES.index(name), 0] = prior * w
+                    self.prior.weight[:, SET_NODE_FEATURES.index(name), 0] = prior * w
         self.act = _ACTIVATIONS[activation]
 
     def act_and_pre(self, obs: Tensor) -> tuple[Tensor, Tensor]:
@@ -166,18 +173,23 @@ class SetActor(nn.Module):
         """Actions and pre-activations; with ``candidates`` also the pointer's scaled logits
         and every node's command (see :meth:`candidates`)."""
         m, b = obs.shape[0], obs.shape[1]
-        own, nodes, team = self.features.set_view(obs.reshape(1, m * b, -1))
-        e = self.nodes(nodes, own)  # (1, R, N, d)
+        g = self.groups
+        if g not in (1, m):
+            raise ValueError(f"this set actor has one network per UAV for {g} UAVs, but the "
+                             f"observation has {m} (network.set_actor: per_uav fits one M)")
+        r = m * b // g  # rows per network: all UAVs' for a shared one, one UAV's otherwise
+        own, nodes, team = self.features.set_view(obs.reshape(g, r, -1))
+        e = self.nodes(nodes, own)  # (G, R, N, d)
         ctx = torch.cat([own, pool(e), pool(self.team(team))], dim=-1)
-        c = self.ctx(ctx.unsqueeze(2)).squeeze(2)  # (1, R, c)
+        c = self.ctx(ctx.unsqueeze(2)).squeeze(2)  # (G, R, c)
         u_out = self.out(c)
         if self.head == "mlp":
             return torch.tanh(u_out).view(m, b, -1), u_out.view(m, b, -1), None, None
         n = e.shape[2]
-        k = self.key(e.reshape(1, -1, e.shape[-1])).view(1, m * b, n, -1)
-        logits = self.score(self.act(k + self.query(c).unsqueeze(2)).reshape(1, m * b * n, -1))
-        logits = logits.view(1, m * b, n)
-        prior = self.prior(nodes.reshape(1, m * b * n, -1)).view(1, m * b, n)
+        k = self.key(e.reshape(g, -1, e.shape[-1])).view(g, r, n, -1)
+        logits = self.score(self.act(k + self.query(c).unsqueeze(2)).reshape(g, r * n, -1))
+        logits = logits.view(g, r, n)
+        prior = self.prior(nodes.reshape(g, r * n, -1)).view(g, r, n)
         masked = logits + prior - DEAD_LOGIT * nodes[..., SET_NODE_FEATURES.index("dead")]
         w = pointer_weights(masked, self.temperature, self.straight_through)
         reach = nodes[..., 0:2]

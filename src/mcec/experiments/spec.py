@@ -130,6 +130,7 @@ class SweepSpec(_Frozen):
 IDENTITY_NEUTRAL: tuple[tuple[tuple[str, ...], Any], ...] = (
     (("train", "n_step"), 1),
     (("train", "features", "energy_estimate"), False),
+    (("train", "network", "set_actor"), "shared"),
 )
 """(path in a run's dump, value): fields added after run folders existed, at the value that
 reproduces the runs made before the field. While a field has that value it is left out of the

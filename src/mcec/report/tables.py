@@ -145,8 +145,15 @@ def table2_frame(group: Group) -> pd.DataFrame:
     return st
 
 
+ROUNDING = 1e-9
+"""A spread below this fraction of the mean is float rounding (the same policy's runs summed in
+another order differ in the last bits), shown as 0."""
+
+
 def _cell(mean: float, std: float) -> str:
-    return num(mean) if math.isnan(std) else f"{num(mean)} ± {num(std)}"
+    if math.isnan(std):
+        return num(mean)
+    return f"{num(mean)} ± {'0' if std <= ROUNDING * abs(mean) else num(std)}"
 
 
 def display(long: pd.DataFrame, metrics: tuple[tuple[str, str, float], ...],
