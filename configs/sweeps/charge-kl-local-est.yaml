@@ -5,13 +5,14 @@
 # consumption range per slot since (features.energy_estimate, the heuristics' estimate under
 # information.model local). Each UAV still knows only the nodes it sensed itself; MADDPG's joint
 # critic reads every UAV's memory, IDDPG's only its own. The untrained actor gives 725.8 J on
-# the 10 test seeds here (552.2 J under charge-kl-local). Not yet run; about 80 min on 2 cores.
+# the 10 test seeds here (552.2 J under charge-kl-local). Results: docs/training-log.md,
+# eleventh round. 10 trainings of about 1,350 s each with two at a time: about 2 h on 2 cores.
 #   mcec sweep configs/sweeps/charge-kl-local-est.yaml --workers 2
 #   mcec report runs/sweeps/charge-kl-local-est
 base: charge-kl-local.yaml
 name: charge-kl-local-est
 description: charge-kl-local with teammates in view and estimated node energies (local node knowledge).
-seeds: [0, 1, 2]
+seeds: [0, 1, 2, 3, 4]
 train:
   features: {energy_estimate: true}
   env_overrides:
