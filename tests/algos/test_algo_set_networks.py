@@ -416,6 +416,19 @@ def test_per_uav_set_actor_breaks_the_tie_of_co_located_uavs() -> None:
     assert not torch.allclose(apart[0], apart[1]) and not torch.allclose(apart[1], apart[2])
 
 
+def test_untrained_per_uav_pointers_still_agree_where_the_prior_decides() -> None:
+    # the default small output layer: the prior's term decides the straight-through argmax,
+    # and it is the same for every UAV, so untrained they still fly to the same node
+    cfg = _env(n=6, m=3)
+    actor = SetActor(NodeFeatures.for_env(cfg, 0, 0), 3, (16,), (8,), activation="relu",
+                     final_init=3e-3, generator=torch.Generator().manual_seed(4),
+                     head="pointer", prior=1.0, straight_through=True, groups=3)
+    same = _random_obs(cfg, 3, 4, seed=1)[:1].expand(3, -1, -1)
+    a = actor(same)
+    torch.testing.assert_close(a[0, :, :2], a[1, :, :2])
+    torch.testing.assert_close(a[0, :, :2], a[2, :, :2])
+
+
 def test_per_uav_set_actor_fits_any_n_but_only_its_m(tmp_path: Path) -> None:
     actor = _per_uav(_env(n=6, m=3), 3, "pointer")
     big = _env(n=24, m=3)
@@ -430,8 +443,11 @@ def test_per_uav_set_actor_fits_any_n_but_only_its_m(tmp_path: Path) -> None:
                                          actor_head="pointer", set_embed=(8,),
                                          set_actor="per_uav"), env_overrides={})
     Trainer(cfg, bssn_factory(env_cfg), tmp_path / "run", env_cfg).train()
-    assert load_policy(tmp_path / "run", _env(n=12, m=2)) is not None
-    with pytest.raises(CheckpointError, match="num_agents: checkpoint 2, env 3"):
+    bigger = _env(n=12, m=2)
+    env = BSSNVecEnv(bigger, 2)
+    obs, _ = env.reset(seed=1)
+    assert load_policy(tmp_path / "run", bigger).act(obs, env).shape == (2, 2, 3)
+    with pytest.raises(CheckpointError, match=r"num_agents: checkpoint 2, env 3.*per_uav"):
         load_policy(tmp_path / "run", _env(n=6, m=3))
 
 

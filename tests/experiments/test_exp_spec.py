@@ -144,3 +144,6 @@ def test_identity_neutral_fields_at_their_value_keep_earlier_ids(tiny_sweep: Pat
         assert node[path[-1]] == value, path  # the default is the neutral value
         del node[path[-1]]
         assert RunSpec.model_validate(at).run_id == run.run_id, path
+    per_uav = {**run.train, "network": {**run.train["network"], "set_actor": "per_uav"}}
+    other = run.model_copy(update={"train": per_uav})
+    assert other.run_id != run.run_id and other.training_id != run.training_id

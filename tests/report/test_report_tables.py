@@ -22,6 +22,7 @@ def test_rounding_spread_prints_as_zero() -> None:
     # six runs of one deterministic policy: their means differ in the last bits only
     assert _cell(552.1952509213778, 1.2453769102311664e-13) == "552.2 ± 0"
     assert _cell(-4665.377968174137, 9.963015281849331e-13) == "-4665 ± 0"
+    assert _cell(0.0, 3e-17) == "0 ± 0"  # a mean of 0: the floor, not the fraction
 
 
 def test_real_spread_is_printed() -> None:

@@ -129,6 +129,10 @@ def load_policy(path: str | Path, env_cfg: EnvConfig | None = None) -> LearnedPo
             if trained_on is not None:
                 flags = [f"--set {k}={v}" for k, v in env_differences(trained_on, env_cfg)]
                 hint = f". It was trained with: {' '.join(flags)}" if flags else ""
+            if transfer and cfg.network.set_actor == "per_uav" and any(
+                    d.startswith("num_agents:") for d in diff):
+                hint += (". Its set actor has one network per UAV (network.set_actor: "
+                         "per_uav), so it runs on any N but only on its own M")
             raise CheckpointError(f"{ckpt}: the checkpoint's spaces do not match the "
                                   f"environment: {'; '.join(diff)}{hint}")
         if trained_on is not None and trained_on.observation != env_cfg.observation:

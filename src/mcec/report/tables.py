@@ -146,14 +146,15 @@ def table2_frame(group: Group) -> pd.DataFrame:
 
 
 ROUNDING = 1e-9
-"""A spread below this fraction of the mean is float rounding (the same policy's runs summed in
-another order differ in the last bits), shown as 0."""
+"""A spread below this fraction of the mean (or below 1e-12 for a mean near 0) is float
+rounding (the same policy's runs summed in another order differ in the last bits), shown as 0."""
 
 
 def _cell(mean: float, std: float) -> str:
     if math.isnan(std):
         return num(mean)
-    return f"{num(mean)} ± {'0' if std <= ROUNDING * abs(mean) else num(std)}"
+    rounding = max(ROUNDING * abs(mean), 1e-12)
+    return f"{num(mean)} ± {'0' if std <= rounding else num(std)}"
 
 
 def display(long: pd.DataFrame, metrics: tuple[tuple[str, str, float], ...],
