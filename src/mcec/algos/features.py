@@ -173,10 +173,11 @@ class NodeFeatures(nn.Module):
         # smaller one sees a node as in range a little early).
         radius = max(ch.radii_m) if ch.radii_m else ch.radius_m
         drain = 0.0
-        if energy_estimate:
-            nc, sc = env_cfg.nodes, env_cfg.scenario
-            watts = 0.5 * (nc.consumption_min_w + nc.consumption_max_w)
-            drain = watts * sc.slot_s * sc.episode_steps / nc.capacitor_j
+        if energy_estimate:  # J per slot -> E_cap per unit of age (slots / T)
+            from mcec.sim.information import assumed_drain_j_per_slot
+
+            drain = (assumed_drain_j_per_slot(env_cfg) * env_cfg.scenario.episode_steps
+                     / env_cfg.nodes.capacitor_j)
         return cls(observation_layout(env_cfg), env_cfg.scenario.area_size_m, reach,
                    env_cfg.observation.node_frame == "relative", k_nearest, k_neediest, radius,
                    drain)

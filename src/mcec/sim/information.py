@@ -30,6 +30,13 @@ LOSS_SALT = np.uint64(0xA5A5_5A5A_C3C3_3C3C)
 """XORed into an episode's key: report losses draw from a stream apart from consumption's."""
 
 
+def assumed_drain_j_per_slot(cfg: EnvConfig) -> float:
+    """What an estimate assumes a node loses per slot, J: the middle of the consumption range
+    times the slot length (consumption rates are not known to the controllers)."""
+    nc = cfg.nodes
+    return 0.5 * (nc.consumption_min_w + nc.consumption_max_w) * cfg.scenario.slot_s
+
+
 class Knowledge:
     """The information model of B environments (one instance per :class:`BatchedCore`)."""
 
@@ -44,8 +51,7 @@ class Knowledge:
         self._pending = np.zeros((num_envs, self._slots, n), dtype=bool)
         self._pending_e = np.zeros((num_envs, self._slots, n))
         self._pending_t = np.zeros((num_envs, self._slots, n), dtype=np.int64)
-        self._rate_j_per_slot = 0.5 * (nc.consumption_min_w + nc.consumption_max_w) * (
-            cfg.scenario.slot_s)
+        self._rate_j_per_slot = assumed_drain_j_per_slot(cfg)
         self._prior_j = 0.5 * (nc.initial_energy_min_j + nc.initial_energy_max_j)
 
     @property
