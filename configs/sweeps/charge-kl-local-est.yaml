@@ -12,7 +12,7 @@
 base: charge-kl-local.yaml
 name: charge-kl-local-est
 description: charge-kl-local with teammates in view and estimated node energies (local node knowledge).
-seeds: [0, 1, 2, 3, 4]
+seeds: [0, 1, 2, 3, 4, 5, 6, 7]
 train:
   features: {energy_estimate: true}
   env_overrides:
