@@ -109,3 +109,16 @@ def scene(backend: str | None) -> Any:
         return Scene(env)
 
     return make
+
+
+def pytest_sessionfinish(session: pytest.Session, exitstatus: int) -> None:
+    """A skipped test fails the run: every test here checks something the suite must check
+    (a renamed optional env once skipped the PettingZoo smoke test silently). Deselection by
+    marker (``-m "not expensive"``) is not a skip."""
+    reporter = session.config.pluginmanager.get_plugin("terminalreporter")
+    skipped = reporter.stats.get("skipped", []) if reporter is not None else []
+    if skipped and exitstatus == 0:
+        reporter.write("\n")
+        reporter.write_line(f"FAILED: {len(skipped)} test(s) skipped; a skip is a failure here "
+                            "(tests/conftest.py)", red=True)
+        session.exitstatus = pytest.ExitCode.TESTS_FAILED

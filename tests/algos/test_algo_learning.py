@@ -8,15 +8,16 @@ import numpy as np
 import pytest
 from algos_helpers import tiny_cfg
 
+# mpe2 is a dev dependency: a missing or renamed env fails here, it is not skipped
+from mpe2 import simple_spread_v4
+
 from mcec.algos import NetworkConfig, Trainer
 from mcec.algos.evaluate import held_out_seeds, run_episodes, summarize
 from mcec.algos.pettingzoo_adapter import PettingZooVecEnv
 
-simple_spread_v3 = pytest.importorskip("mpe2.simple_spread_v3")
-
 
 def spread(n: int) -> PettingZooVecEnv:
-    return PettingZooVecEnv([simple_spread_v3.parallel_env(continuous_actions=True, max_cycles=25)
+    return PettingZooVecEnv([simple_spread_v4.parallel_env(continuous_actions=True, max_cycles=25)
                              for _ in range(n)])
 
 

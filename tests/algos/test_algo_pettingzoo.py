@@ -5,17 +5,17 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
-import pytest
 from algos_helpers import tiny_cfg
+
+# mpe2 is a dev dependency: a missing or renamed env fails here, it is not skipped
+from mpe2 import simple_spread_v4
 
 from mcec.algos import Trainer
 from mcec.algos.pettingzoo_adapter import PettingZooVecEnv
 
-simple_spread_v3 = pytest.importorskip("mpe2.simple_spread_v3")
-
 
 def spread(n: int, max_cycles: int = 10) -> PettingZooVecEnv:
-    return PettingZooVecEnv([simple_spread_v3.parallel_env(continuous_actions=True,
+    return PettingZooVecEnv([simple_spread_v4.parallel_env(continuous_actions=True,
                                                            max_cycles=max_cycles)
                              for _ in range(n)])
 

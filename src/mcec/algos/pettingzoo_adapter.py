@@ -3,8 +3,8 @@
 So the algorithm can be checked on environments nobody here wrote, e.g. the continuous-action
 tasks of ``mpe2``::
 
-    from mpe2 import simple_spread_v3
-    env = PettingZooVecEnv([simple_spread_v3.parallel_env(continuous_actions=True)
+    from mpe2 import simple_spread_v4
+    env = PettingZooVecEnv([simple_spread_v4.parallel_env(continuous_actions=True)
                             for _ in range(4)])
 
 Conventions: agents are ``possible_agents`` in order; observations are flattened and zero-padded

@@ -1,5 +1,5 @@
 """Simulator throughput: agent-steps per second of the batched core and the PettingZoo adapter,
-with PettingZoo's MPE ``simple_spread_v3`` (package ``mpe2``) measured in the same run as the
+with PettingZoo's MPE ``simple_spread_v4`` (package ``mpe2``) measured in the same run as the
 reference."""
 
 from __future__ import annotations
@@ -66,12 +66,12 @@ def parallel_rate(seconds: float) -> float:
 
 
 def mpe_rate(seconds: float) -> float | None:
-    """Agent-steps/s of MPE ``simple_spread_v3`` (3 agents, continuous actions), or None."""
+    """Agent-steps/s of MPE ``simple_spread_v4`` (3 agents, continuous actions), or None."""
     try:
-        from mpe2 import simple_spread_v3
+        from mpe2 import simple_spread_v4
     except ImportError:
         return None
-    env = simple_spread_v3.parallel_env(continuous_actions=True, max_cycles=25)
+    env = simple_spread_v4.parallel_env(continuous_actions=True, max_cycles=25)
     env.reset(seed=0)
     agents = list(env.possible_agents)
     acts = {a: env.action_space(a).sample() for a in agents}
@@ -101,7 +101,7 @@ def main(seconds: float = 2.0) -> int:
     rows.append(("PettingZoo adapter (mcec.make_env)", parallel_rate(seconds), None))
     mpe = mpe_rate(seconds)
     if mpe:
-        rows.append(("MPE simple_spread_v3 (mpe2), reference", mpe, None))
+        rows.append(("MPE simple_spread_v4 (mpe2), reference", mpe, None))
     table = Table(title="mcec bench env: paper preset, N=40, M=3, random actions, one run")
     table.add_column("what")
     table.add_column("agent-steps/s", justify="right")
