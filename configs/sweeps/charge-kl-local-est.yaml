@@ -4,9 +4,10 @@
 # UAVs as one stack), and reads a node's energy as its last reading less the middle of the
 # consumption range per slot since (features.energy_estimate, the heuristics' estimate under
 # information.model local). Each UAV still knows only the nodes it sensed itself; MADDPG's joint
-# critic reads every UAV's memory, IDDPG's only its own. The untrained actor gives 726.2 J on
-# the 10 test seeds here, mean over its 5 seeds (552.2 J under charge-kl-local). Results: docs/training-log.md,
-# eleventh round. 10 trainings of about 1,350 s each with two at a time: about 2 h on 2 cores.
+# critic reads every UAV's memory, IDDPG's only its own. Over 8 seeds each, MADDPG gives
+# 733.7 J on the 10 test seeds, IDDPG 726.9 J and the untrained actor 727.0 J (552.2 J under
+# charge-kl-local). Results: docs/training-log.md, eleventh and twelfth rounds. 16 trainings
+# of 900-1,650 s each with two at a time (AMD host / Xeon): about 2-3.5 h on 2 cores.
 #   mcec sweep configs/sweeps/charge-kl-local-est.yaml --workers 2
 #   mcec report runs/sweeps/charge-kl-local-est
 base: charge-kl-local.yaml

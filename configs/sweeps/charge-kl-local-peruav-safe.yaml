@@ -4,8 +4,7 @@
 # the collision penalty (C = 10 per UAV and slot, two orders of magnitude above the energy
 # term): they split the stack and stopped charging (docs/training-log.md, eleventh round). With
 # the filter the UAVs cannot collide, so the penalty never fires and what is left to learn is
-# the charging. About 1,000 s per training with two at a time on the AMD host of the twelfth
-# round.
+# the charging. Results: docs/training-log.md, twelfth round.
 #   mcec sweep configs/sweeps/charge-kl-local-peruav-safe.yaml --workers 2
 #   mcec report runs/sweeps/charge-kl-local-peruav-safe
 base: charge-kl-local-peruav.yaml
