@@ -3,7 +3,9 @@
 MKL's batched GEMM can be much slower for a result a few columns wide (G, B, o) than for its
 transpose (G, o, B); this prints both for the narrow layers of the 64-wide update (the critics'
 value, o = 1; the actor's action, o = 2-3; the critics' action input, o = 9), for the forward
-product, the weight gradient and the input gradient. docs/performance.md, 'On another host'.
+product, the weight gradient and the input gradient; then a whole layer forward and backward,
+plain ``bmm`` under autograd against ``StackedLinear``'s narrow path. docs/performance.md, 'On
+another host' and 'Thirteenth round'.
 
     .venv/bin/python scripts/bench_narrow_gemm.py
 """
@@ -39,6 +41,27 @@ def row(h: torch.Tensor, w: torch.Tensor, g: torch.Tensor) -> str:
             f"{grad_w[0]:6.1f} | {grad_w[1]:6.1f}   input grad {grad_x[0]:6.1f} | {grad_x[1]:6.1f}")
 
 
+def layer_row(o: int, gen: torch.Generator) -> str:
+    """A whole layer of ``o`` outputs, forward and backward (input, weight and bias gradients):
+    ``bmm`` plus bias under autograd against ``StackedLinear`` (its narrow path below 16)."""
+    from mcec.algos.networks import StackedLinear
+
+    layer = StackedLinear(3, 64, o, gen)
+    x = torch.randn(3, 256, 64, generator=gen, requires_grad=True)
+    g = torch.randn(3, 256, o, generator=gen)
+    w, b = layer.weight, layer.bias
+    assert b is not None
+
+    def plain() -> None:
+        torch.bmm(x, w).add_(b).backward(g)
+
+    def stacked() -> None:
+        layer(x).backward(g)
+
+    return f"layer, out {o}: bmm + autograd {median_us(plain):6.1f} | StackedLinear " \
+           f"{median_us(stacked):6.1f}"
+
+
 def main() -> int:
     torch.set_num_threads(1)
     gen = torch.Generator().manual_seed(0)
@@ -46,6 +69,8 @@ def main() -> int:
     print("median us, (G, B, in) = (3, 256, 64): as written | transposed")
     for o in (1, 2, 3, 9):
         print(row(h, torch.randn(3, 64, o, generator=gen), torch.randn(3, 256, o, generator=gen)))
+    for o in (1, 3, 16):
+        print(layer_row(o, gen))
     return 0
 
 

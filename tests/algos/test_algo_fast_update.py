@@ -17,6 +17,7 @@ from torch import Tensor, nn
 
 import mcec.algos.learner as learner_mod
 from mcec.algos import NetworkConfig, TrainConfig
+from mcec.algos.buffer import Batch
 from mcec.algos.learner import Learner, _adam_step, clip_grad_per_network
 from mcec.algos.networks import AgentMLP, StackedLinear, StackedMLP
 from mcec.algos.spec import AgentSpec
@@ -63,6 +64,11 @@ def _ref_clip(params: list[nn.Parameter], max_norm: float) -> Tensor:
     return norm
 
 
+def _ref_actor_values(self: Learner, batch: Batch, mu: Tensor) -> Tensor:
+    # eq. 24 on the M mixed joint actions, built explicitly
+    return self.critic(*self.actor_critic_input(batch.obs, batch.actions, mu, batch.state))[0]
+
+
 @contextmanager
 def reference(monkeypatch: pytest.MonkeyPatch) -> Iterator[None]:
     with monkeypatch.context() as mp:
@@ -72,6 +78,7 @@ def reference(monkeypatch: pytest.MonkeyPatch) -> Iterator[None]:
         mp.setattr(learner_mod, "clip_grad_per_network", _ref_clip)
         mp.setattr(learner_mod, "_adam_step", lambda opt: opt.step())
         mp.setattr(Learner, "_params", lambda self, net: list(net.parameters()))
+        mp.setattr(Learner, "_actor_values", _ref_actor_values)
         yield
 
 
@@ -181,6 +188,33 @@ def test_stacked_mlp_gradients_equal_reference(activation: str, extra_dim: int) 
         torch.testing.assert_close(a, b, rtol=1e-12, atol=1e-14)
 
 
+@pytest.mark.parametrize("out_dim", [1, 3, 15, 16])
+@pytest.mark.parametrize("bias", [True, False])
+@pytest.mark.parametrize("frozen", [False, True])
+def test_narrow_layer_equals_bmm(out_dim: int, bias: bool, frozen: bool) -> None:
+    """Layers of fewer than NARROW_OUT outputs compute their products transposed, forward and
+    backward (a custom autograd Function); values and every gradient equal ``baddbmm``'s, and a
+    frozen layer passes the input gradient only."""
+    gen = torch.Generator().manual_seed(10)
+    layer = StackedLinear(3, 7, out_dim, gen, bias=bias).double()
+    layer.requires_grad_(not frozen)
+    x = torch.randn(3, 5, 7, generator=gen, dtype=torch.float64, requires_grad=True)
+    g = torch.randn(3, 5, out_dim, generator=gen, dtype=torch.float64)
+    params = [p for p in layer.parameters() if p.requires_grad]
+    fast_out = layer(x)
+    fast = torch.autograd.grad(fast_out, [x, *params], g)
+    ref_out = _ref_linear(layer, x)
+    ref = torch.autograd.grad(ref_out, [x, *params], g)
+    torch.testing.assert_close(fast_out, ref_out, rtol=1e-12, atol=1e-14)
+    for a, b in zip(fast, ref, strict=True):
+        torch.testing.assert_close(a, b, rtol=1e-12, atol=1e-14)
+    with torch.no_grad():
+        torch.testing.assert_close(layer(x), ref_out, rtol=1e-12, atol=1e-14)
+    h = layer(x)
+    h.relu_()  # the result is not a view: later layers may work on it in place
+    assert torch.autograd.grad(h.sum(), x)[0].shape == x.shape
+
+
 @pytest.mark.parametrize("shared", [False, True])
 @pytest.mark.parametrize("heads", [1, 2])
 @pytest.mark.parametrize("joint", [False, True])
@@ -258,3 +292,21 @@ def test_adam_step_falls_back_where_it_must() -> None:
             p.grad = torch.ones_like(p)
         _adam_step(opt_h)
     assert calls == [1, 1]  # hooks make it take Optimizer.step
+
+
+def test_shared_step_counts_survive_the_fallback() -> None:
+    """After the fast path has made the step counts one tensor, a step that falls back to
+    Optimizer.step (a parameter without a gradient) still counts every parameter once."""
+    a, b, opt_a, opt_b = _adam_pair()
+    gen = torch.Generator().manual_seed(9)
+    for skip in (None, None, None, 1, None, 1, None, None):
+        for i, (p, q) in enumerate(zip(a, b, strict=True)):
+            g = torch.randn(p.shape, generator=gen)
+            p.grad, q.grad = (None, None) if i == skip else (g.clone(), g.clone())
+        _adam_step(opt_a)
+        opt_b.step()
+    steps_a = [opt_a.state[p]["step"] for p in a]
+    assert [float(s) for s in steps_a] == [float(opt_b.state[q]["step"]) for q in b]
+    assert len({float(s) for s in steps_a}) > 1  # the skips made the counts differ
+    for p, q in zip(a, b, strict=True):
+        assert torch.equal(p, q)

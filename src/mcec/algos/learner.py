@@ -24,6 +24,7 @@ from mcec.algos.buffer import Batch
 from mcec.algos.config import TrainConfig
 from mcec.algos.features import NodeFeatures
 from mcec.algos.models import AnyActor, make_actor, make_critic
+from mcec.algos.networks import Critic
 from mcec.algos.set_networks import SetActor, SetCritic, node_commands
 from mcec.algos.spec import AgentSpec
 
@@ -39,13 +40,22 @@ def clip_grad_per_network(params: list[nn.Parameter], max_norm: float) -> Tensor
     # parameter and one multiply for all of them
     norm = torch.linalg.vector_norm(torch.stack(
         [torch.linalg.vector_norm(g, dim=_DIMS[g.dim()]) for g in grads]), dim=0)
-    scale = (max_norm / (norm + 1e-6)).clamp_(max=1.0)
-    views = {d: scale.view(-1, *([1] * (d - 1))) for d in {g.dim() for g in grads}}
+    # max_norm / (norm + 1e-6), clamped at 1, in place: the ops `max_norm / tensor` runs
+    scale = norm.add(1e-6).reciprocal_().mul_(max_norm).clamp_(max=1.0)
+    views = {d: scale.view(_VIEWS[d]) for d in {g.dim() for g in grads}}
     torch._foreach_mul_(grads, [views[g.dim()] for g in grads])
     return norm
 
 
 _DIMS = {d: tuple(range(1, d)) for d in range(2, 9)}
+_VIEWS = {d: (-1, *([1] * (d - 1))) for d in range(1, 9)}
+
+
+def _drop_grads(params: list[nn.Parameter]) -> None:
+    """``zero_grad(set_to_none=True)`` without ``Optimizer.zero_grad``'s profiler scope and
+    bookkeeping, which cost more than the assignments themselves."""
+    for p in params:
+        p.grad = None
 
 
 def _adam_step(opt: torch.optim.Optimizer) -> None:
@@ -64,22 +74,52 @@ def _adam_step(opt: torch.optim.Optimizer) -> None:
             or opt._optimizer_step_post_hooks or _optim._global_optimizer_pre_hooks
             or _optim._global_optimizer_post_hooks or getattr(opt, "grad_scale", None) is not None
             or getattr(opt, "found_inf", None) is not None):
+        _own_steps(opt)
         opt.step()
         return
     grads = [p.grad for p in params if p.grad is not None]
     states = [opt.state.get(p) for p in params]
     if len(grads) < len(params) or any(not st for st in states):
+        _own_steps(opt)
         opt.step()  # skipped parameters, or the first step (it creates the state)
         return
     beta1, beta2 = group["betas"]
     steps = [st["step"] for st in states]  # type: ignore[index]
-    torch._foreach_add_(steps, 1)
+    _count_step(states, steps)  # type: ignore[arg-type]
     torch._fused_adam_(
         params, grads, [st["exp_avg"] for st in states],  # type: ignore[index]
         [st["exp_avg_sq"] for st in states], [], steps,  # type: ignore[index]
         amsgrad=False, lr=group["lr"], beta1=beta1, beta2=beta2,
         weight_decay=group["weight_decay"], eps=group["eps"], maximize=False,
         grad_scale=None, found_inf=None)
+
+
+def _count_step(states: list[dict[str, Tensor]], steps: list[Tensor]) -> None:
+    """Add 1 to every parameter's Adam step count. The parameters of one optimizer always step
+    together, so once their counts agree they share one tensor (``steps`` is updated to it) and
+    one ``add_`` moves all of them: ``_foreach_add_`` on CPU scalars falls back to one ``add_``
+    per parameter. Counts that differ (a state loaded from elsewhere) are added one by one."""
+    first = steps[0]
+    if any(s is not first for s in steps):
+        if len({float(s) for s in steps}) > 1:
+            torch._foreach_add_(steps, 1)
+            return
+        for i, st in enumerate(states):
+            st["step"] = steps[i] = first
+    first.add_(1)
+
+
+def _own_steps(opt: torch.optim.Optimizer) -> None:
+    """Give every parameter its own step count again before ``opt.step()``, which adds 1 to
+    each parameter's count: on counts that :func:`_count_step` made one tensor it would add
+    once per parameter."""
+    seen: set[int] = set()
+    for st in opt.state.values():
+        step = st.get("step")
+        if isinstance(step, Tensor):
+            if id(step) in seen:
+                st["step"] = step.clone()
+            seen.add(id(step))
 
 
 class Learner:
@@ -194,13 +234,14 @@ class Learner:
         cfg = self.cfg
         z = self.td_target(batch)
         q = self.critic(*self.critic_input(batch.obs, batch.actions, batch.state))  # (K, M, W)
-        # Eq. 21 per agent and head; summed so each network's gradient is its own loss's.
-        critic_loss = (q - z).pow(2).mean(dim=-1).sum()
+        # Eq. 21 per agent and head, summed: sum over heads, agents and the batch of squared
+        # errors, over W (one fused kernel forward and backward)
+        critic_loss = nn.functional.mse_loss(q, z.expand_as(q), reduction="sum") / q.shape[-1]
         cql = None
         if cfg.cql_alpha > 0:
             cql = self._conservative(batch, q)
             critic_loss = critic_loss + cfg.cql_alpha * cql
-        self.critic_opt.zero_grad(set_to_none=True)
+        _drop_grads(self._params(self.critic))
         critic_loss.backward()
         if cfg.grad_clip_norm is not None:
             clip_grad_per_network(self._params(self.critic), cfg.grad_clip_norm)
@@ -249,24 +290,28 @@ class Learner:
                 mu, pre, logits, _ = self.actor.candidates(batch.obs)
             else:
                 mu, pre = self.actor.act_and_pre(batch.obs)
-            q_pi = self.critic(*self.actor_critic_input(batch.obs, batch.actions, mu,
-                                                        batch.state))[0]
+            q_pi = self._actor_values(batch, mu)
         # Eq. 24: ascend Q_j along a_{u_j} = mu_j(o_j); the regularizer keeps tanh (or the
         # pointer's softmax) unsaturated.
-        q_term = q_pi.mean(dim=-1)  # (M,)
+        w = q_pi.shape[-1]
         if cfg.bc_alpha is not None:
             # TD3+BC (Fujimoto & Gu 2021): lambda Q - (mu(o) - a)^2 with lambda = alpha / mean|Q|
             # per agent, so the pull toward the buffer's actions keeps its weight at any Q scale.
             lam = cfg.bc_alpha / q_pi.abs().mean(dim=-1).detach().clamp(min=1e-6)
             bc = (mu - batch.actions).pow(2).sum(dim=-1).mean(dim=-1)  # (M,)
-            q_term = lam * q_term - bc
-        loss = -q_term.sum() + cfg.action_reg * pre.pow(2).mean(dim=(1, 2)).sum()
+            q_sum = (lam * q_pi.mean(dim=-1) - bc).sum() * w
+        else:
+            q_sum = q_pi.sum()
+        # -sum_j mean_n q_j + reg sum_j mean_(n,i) pre^2, as whole-tensor sums: every agent's
+        # block has the same W rows and width
+        reg = cfg.action_reg / (pre.shape[1] * pre.shape[2])
+        loss = q_sum * (-1.0 / w) + pre.pow(2).sum() * reg
         kl = None
         if cfg.prior_kl > 0:
             assert logits is not None
             kl = self.prior_kl(batch.obs, logits)  # (M,)
             loss = loss + cfg.prior_kl * kl.sum()
-        self.actor_opt.zero_grad(set_to_none=True)
+        _drop_grads(self._params(self.actor))
         loss.backward()
         if cfg.grad_clip_norm is not None:
             clip_grad_per_network(self._params(self.actor), cfg.grad_clip_norm)
@@ -276,6 +321,15 @@ class Learner:
         if kl is not None and stats is not None:
             stats["prior_kl"] = kl.detach().mean()
         return loss.detach() / q_pi.shape[0]
+
+    def _actor_values(self, batch: Batch, mu: Tensor) -> Tensor:
+        """Q_j(O, A with a_{u_j} = mu_j(o_j)) of the first head, (M, W) (eq. 24)."""
+        critic = self.critic
+        if (isinstance(critic, Critic) and self.scope != "local"
+                and not self.cfg.network.share_parameters and critic.mlp.net.extra is not None):
+            x, a = self.critic_input(batch.obs, batch.actions, batch.state)
+            return critic.own_action_values(x, a, mu - batch.actions)[0]
+        return critic(*self.actor_critic_input(batch.obs, batch.actions, mu, batch.state))[0]
 
     def prior_kl(self, obs: Tensor, logits: Tensor) -> Tensor:
         """``prior_kl``'s divergence per agent (M,): the batch mean of KL(pi || pi_0) between

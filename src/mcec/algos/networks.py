@@ -12,6 +12,7 @@ from __future__ import annotations
 import itertools
 import math
 from collections.abc import Sequence
+from typing import Any
 
 import torch
 from torch import Tensor, nn
@@ -49,9 +50,64 @@ class StackedLinear(nn.Module):
 
     def forward(self, x: Tensor) -> Tensor:
         """(G, B, in) -> (G, B, out)."""
-        out = torch.bmm(x, self.weight)
+        w = self.weight
+        if w.shape[2] < NARROW_OUT and x.device.type == "cpu":
+            if torch.is_grad_enabled() and (x.requires_grad or w.requires_grad or (
+                    self.bias is not None and self.bias.requires_grad)):
+                return _NarrowLinear.apply(x, w, self.bias)
+            return _narrow_forward(x, _transposed(w), self.bias)
+        out = torch.bmm(x, w)
         # bias added in place: 10-20% faster than baddbmm's broadcast copy + accumulating GEMM
         return out if self.bias is None else out.add_(self.bias)
+
+
+# Below this many outputs a layer's products run in the orientation MKL is fast at on CPU:
+# (G, B, 64) x (G, 64, k) takes 55-115 us for k < 16 and (G, k, 64) x (G, 64, B) 14-32 us (B =
+# 256, one thread; k = 16 is as fast either way). scripts/bench_narrow_gemm.py measures it.
+NARROW_OUT = 16
+
+
+def _transposed(w: Tensor) -> Tensor:
+    """(G, in, k) -> (G, k, in), contiguous (a copy of k * in values; for k = 1 a free view)."""
+    wt = w.transpose(1, 2)
+    return wt if w.shape[2] == 1 else wt.contiguous()
+
+
+def _narrow_forward(x: Tensor, wt: Tensor, bias: Tensor | None) -> Tensor:
+    """``x @ W + b`` as ``(W^T x^T)^T``: (G, B, in), (G, k, in), (G, 1, k) -> (G, B, k) laid out
+    column-major in each group (for k = 1 the same as contiguous). The result is not a view, so
+    later layers may work on it in place."""
+    g, b, k = x.shape[0], x.shape[1], wt.shape[1]
+    out = torch.empty_strided((g, b, k), (k * b, 1, b), dtype=x.dtype, device=x.device)
+    torch.bmm(wt, x.transpose(1, 2), out=out.transpose(1, 2))
+    return out if bias is None else out.add_(bias)
+
+
+class _NarrowLinear(torch.autograd.Function):
+    """A layer of fewer than :data:`NARROW_OUT` outputs with every product in MKL's fast
+    orientation, forward and backward: dx = g W^T (for k = 1 a broadcast multiply, which no
+    GEMM beats), dW = (g^T x)^T, db = sum_B g. Autograd's own backward of ``bmm(x, W)`` computes
+    dx and dW as narrow products, 4-8x slower."""
+
+    @staticmethod
+    def forward(ctx: Any, x: Tensor, w: Tensor, bias: Tensor | None) -> Tensor:
+        wt = _transposed(w)
+        ctx.save_for_backward(x, wt)
+        ctx.has_bias = bias is not None
+        return _narrow_forward(x, wt, bias)
+
+    @staticmethod
+    def backward(ctx: Any, g: Tensor) -> tuple[Tensor | None, ...]:
+        x, wt = ctx.saved_tensors
+        need_x, need_w, need_b = ctx.needs_input_grad
+        gx = gw = gb = None
+        if need_x:
+            gx = g * wt if wt.shape[1] == 1 else torch.bmm(g, wt)
+        if need_w:
+            gw = torch.bmm(g.transpose(1, 2), x).transpose(1, 2)
+        if need_b and ctx.has_bias:
+            gb = g.sum(dim=1, keepdim=True)
+        return gx, gw, gb
 
 
 class StackedMLP(nn.Module):
@@ -79,7 +135,10 @@ class StackedMLP(nn.Module):
         self.activation = activation
         self.groups = groups
 
-    def forward(self, x: Tensor, extra: Tensor | None = None) -> Tensor:
+    def forward(self, x: Tensor, extra: Tensor | None = None,
+                extra2: tuple[Tensor, Tensor] | None = None) -> Tensor:
+        """``extra2`` = (e2, W2) adds ``e2 W2`` to the first layer as well (a correction to the
+        second input: :meth:`AgentMLP.forward`'s ``own``)."""
         # In place where autograd allows it (each layer's output is a fresh tensor that its own
         # backward does not read; relu and tanh save their result): no new allocations.
         act_ = _INPLACE.get(self.activation)
@@ -90,6 +149,8 @@ class StackedMLP(nn.Module):
             if i == 0 and self.extra is not None:
                 assert extra is not None, "this network's first layer takes a second input"
                 h = h.baddbmm_(extra, self.extra.weight)
+                if extra2 is not None:
+                    h = h.baddbmm_(*extra2)
             x = act_(h) if act_ is not None else self.act(h)
         return self.out.forward(x)
 
@@ -133,11 +194,27 @@ class AgentMLP(nn.Module):
             return x
         return x.unsqueeze(0).expand(k, -1, -1, -1).reshape(k * m, b, -1)
 
-    def forward(self, x: Tensor, extra: Tensor | None = None) -> Tensor:
+    def forward(self, x: Tensor, extra: Tensor | None = None, own: Tensor | None = None
+                ) -> Tensor:
+        """``own`` (M, B, e) (unshared networks with a second input of M blocks of e, a joint
+        action): agent j's network reads ``extra`` with its own block j moved by ``own[j]``,
+        ``(A + own_j in block j) W_e = A W_e + own_j W_e[block j]``. The shared A W_e is one
+        product with a free view of A, and the gradient reaches ``own`` through an (B, e)
+        product, where building the M mixed copies of A would cost a ``where`` and a product
+        with an e * M-wide gradient."""
         b = x.shape[-2]
         e = self._rows(extra, with_id=False) if extra is not None else None
         rows = self._rows(x, with_id=True)
-        return self.net.forward(rows, e).reshape(self.k, self.m, b, -1)  # no hooks, as above
+        extra2 = None
+        if own is not None:
+            assert self.net.extra is not None and not self.shared, "own needs unshared networks"
+            w = self.net.extra.weight  # (K M, M e, H): agent j's block j of rows is its own
+            blocks = w.view(self.k, self.m, self.m, own.shape[-1], w.shape[-1])
+            w_own = blocks.diagonal(dim1=1, dim2=2).permute(0, 3, 1, 2)  # (K, M, e, H)
+            extra2 = (self._rows(own, with_id=False),
+                      w_own.reshape(self.k * self.m, own.shape[-1], w.shape[-1]))
+        out = self.net.forward(rows, e) if extra2 is None else self.net.forward(rows, e, extra2)
+        return out.reshape(self.k, self.m, b, -1)  # forward, not __call__: no hooks, as above
 
 
 def pointer_weights(logits: Tensor, temperature: float, straight_through: bool) -> Tensor:
@@ -238,3 +315,9 @@ class Critic(nn.Module):
 
     def forward(self, x: Tensor, a: Tensor) -> Tensor:
         return self.mlp(x, a).squeeze(-1)
+
+    def own_action_values(self, x: Tensor, a: Tensor, own: Tensor) -> Tensor:
+        """Eq. (24)'s values: Q_j(X, A with a_{u_j} replaced by a_{u_j} + own_j) for every j,
+        (K, M, B), from the joint X (B, x_dim), A (B, M*act_dim) and own (M, B, act_dim):
+        for ``own = mu - a`` the same as :meth:`forward` on the M mixed joint actions."""
+        return self.mlp.forward(x, a, own).squeeze(-1)

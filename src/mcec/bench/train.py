@@ -3,8 +3,10 @@ modules, and the update's achieved GFLOP/s against a large matmul, all measured 
 
 The loop baseline is written here, for the benchmark only: M ``nn.Sequential`` actors and critics,
 M Adam optimizers each, and Algorithm 1 lines 17-28 as written (for each agent: target actions of
-all agents, critic step, actor step; then the soft updates). A second loop variant computes the
-target actions once per update instead of once per agent, so the reader sees both.
+all agents, critic step, actor step; then the soft updates), except that all agents learn from
+one minibatch, as the batched update does (line 18 draws one per agent), so both do the same
+sampling. A second loop variant computes the target actions once per update instead of once
+per agent, so the reader sees both.
 """
 
 from __future__ import annotations
