@@ -124,6 +124,7 @@ CASES = [
     pytest.param({"shared": True, "activation": "tanh", "algo": "matd3"}, id="shared-matd3"),
     pytest.param({"activation": "elu"}, id="elu-out-of-place"),
     pytest.param({"grad_clip_norm": None}, id="no-clip"),
+    pytest.param({"bc_alpha": 2.5}, id="td3bc-term"),
 ]
 
 
@@ -191,20 +192,29 @@ def test_stacked_mlp_gradients_equal_reference(activation: str, extra_dim: int) 
 @pytest.mark.parametrize("out_dim", [1, 3, 15, 16])
 @pytest.mark.parametrize("bias", [True, False])
 @pytest.mark.parametrize("frozen", [False, True])
-def test_narrow_layer_equals_bmm(out_dim: int, bias: bool, frozen: bool) -> None:
+@pytest.mark.parametrize("layout", ["contiguous", "shared-rows", "transposed"])
+def test_narrow_layer_equals_bmm(out_dim: int, bias: bool, frozen: bool, layout: str) -> None:
     """Layers of fewer than NARROW_OUT outputs compute their products transposed, forward and
     backward (a custom autograd Function); values and every gradient equal ``baddbmm``'s, and a
-    frozen layer passes the input gradient only."""
+    frozen layer passes the input gradient only. Inputs may be stride-0 views (a joint input
+    all networks read) or transposed."""
     gen = torch.Generator().manual_seed(10)
     layer = StackedLinear(3, 7, out_dim, gen, bias=bias).double()
     layer.requires_grad_(not frozen)
-    x = torch.randn(3, 5, 7, generator=gen, dtype=torch.float64, requires_grad=True)
+    shape = {"contiguous": (3, 5, 7), "shared-rows": (5, 7), "transposed": (3, 7, 5)}[layout]
+    leaf = torch.randn(shape, generator=gen, dtype=torch.float64, requires_grad=True)
+    if layout == "shared-rows":
+        x = leaf.expand(3, -1, -1)
+    elif layout == "transposed":
+        x = leaf.transpose(1, 2)
+    else:
+        x = leaf
     g = torch.randn(3, 5, out_dim, generator=gen, dtype=torch.float64)
     params = [p for p in layer.parameters() if p.requires_grad]
     fast_out = layer(x)
-    fast = torch.autograd.grad(fast_out, [x, *params], g)
+    fast = torch.autograd.grad(fast_out, [leaf, *params], g)
     ref_out = _ref_linear(layer, x)
-    ref = torch.autograd.grad(ref_out, [x, *params], g)
+    ref = torch.autograd.grad(ref_out, [leaf, *params], g)
     torch.testing.assert_close(fast_out, ref_out, rtol=1e-12, atol=1e-14)
     for a, b in zip(fast, ref, strict=True):
         torch.testing.assert_close(a, b, rtol=1e-12, atol=1e-14)
@@ -212,7 +222,7 @@ def test_narrow_layer_equals_bmm(out_dim: int, bias: bool, frozen: bool) -> None
         torch.testing.assert_close(layer(x), ref_out, rtol=1e-12, atol=1e-14)
     h = layer(x)
     h.relu_()  # the result is not a view: later layers may work on it in place
-    assert torch.autograd.grad(h.sum(), x)[0].shape == x.shape
+    assert torch.autograd.grad(h.sum(), leaf)[0].shape == leaf.shape
 
 
 @pytest.mark.parametrize("shared", [False, True])

@@ -48,7 +48,7 @@ def clip_grad_per_network(params: list[nn.Parameter], max_norm: float) -> Tensor
 
 
 _DIMS = {d: tuple(range(1, d)) for d in range(2, 9)}
-_VIEWS = {d: (-1, *([1] * (d - 1))) for d in range(1, 9)}
+_VIEWS = {d: (-1, *([1] * (d - 1))) for d in range(2, 9)}
 
 
 def _drop_grads(params: list[nn.Parameter]) -> None:
@@ -95,13 +95,15 @@ def _adam_step(opt: torch.optim.Optimizer) -> None:
 
 
 def _count_step(states: list[dict[str, Tensor]], steps: list[Tensor]) -> None:
-    """Add 1 to every parameter's Adam step count. The parameters of one optimizer always step
-    together, so once their counts agree they share one tensor (``steps`` is updated to it) and
-    one ``add_`` moves all of them: ``_foreach_add_`` on CPU scalars falls back to one ``add_``
-    per parameter. Counts that differ (a state loaded from elsewhere) are added one by one."""
+    """Add 1 to every parameter's Adam step count. The parameters of one optimizer step
+    together, so on CPU, where their counts agree, they share one tensor (``steps`` is updated
+    to it) and one ``add_`` moves all of them: ``_foreach_add_`` on CPU scalars falls back to
+    one ``add_`` per parameter. Counts that differ (a step that skipped a parameter without a
+    gradient) and counts on a GPU (a real foreach kernel, and comparing them would sync) are
+    added by ``_foreach_add_``."""
     first = steps[0]
     if any(s is not first for s in steps):
-        if len({float(s) for s in steps}) > 1:
+        if first.device.type != "cpu" or len({float(s) for s in steps}) > 1:
             torch._foreach_add_(steps, 1)
             return
         for i, st in enumerate(states):
@@ -299,13 +301,12 @@ class Learner:
             # per agent, so the pull toward the buffer's actions keeps its weight at any Q scale.
             lam = cfg.bc_alpha / q_pi.abs().mean(dim=-1).detach().clamp(min=1e-6)
             bc = (mu - batch.actions).pow(2).sum(dim=-1).mean(dim=-1)  # (M,)
-            q_sum = (lam * q_pi.mean(dim=-1) - bc).sum() * w
-        else:
-            q_sum = q_pi.sum()
-        # -sum_j mean_n q_j + reg sum_j mean_(n,i) pre^2, as whole-tensor sums: every agent's
-        # block has the same W rows and width
+            neg_q = -(lam * q_pi.mean(dim=-1) - bc).sum()
+        else:  # -sum_j mean_n q_j as one sum: every agent has the same W rows
+            neg_q = q_pi.sum() * (-1.0 / w)
+        # reg sum_j mean over (n, i) of pre^2, likewise
         reg = cfg.action_reg / (pre.shape[1] * pre.shape[2])
-        loss = q_sum * (-1.0 / w) + pre.pow(2).sum() * reg
+        loss = neg_q + pre.pow(2).sum() * reg
         kl = None
         if cfg.prior_kl > 0:
             assert logits is not None
@@ -325,8 +326,7 @@ class Learner:
     def _actor_values(self, batch: Batch, mu: Tensor) -> Tensor:
         """Q_j(O, A with a_{u_j} = mu_j(o_j)) of the first head, (M, W) (eq. 24)."""
         critic = self.critic
-        if (isinstance(critic, Critic) and self.scope != "local"
-                and not self.cfg.network.share_parameters and critic.mlp.net.extra is not None):
+        if isinstance(critic, Critic) and self.scope != "local" and not critic.mlp.shared:
             x, a = self.critic_input(batch.obs, batch.actions, batch.state)
             return critic.own_action_values(x, a, mu - batch.actions)[0]
         return critic(*self.actor_critic_input(batch.obs, batch.actions, mu, batch.state))[0]

@@ -1,8 +1,9 @@
 """All M agents' actors and critics as one batched computation.
 
 Each layer holds stacked weights of shape (G, in, out), one slice per network, and computes
-``x @ W + b`` for all G networks with one ``torch.bmm`` and an in-place bias add: there is no
-Python loop over agents.
+``x @ W + b`` for all G networks with one ``torch.bmm`` and an in-place bias add (layers of
+fewer than 16 outputs with the transposed product, :class:`_NarrowLinear`): there is no Python
+loop over agents.
 With ``share_parameters`` there is one network (G = 1) and a one-hot agent id is appended to its
 input, so it can still act differently per UAV.
 """
@@ -93,19 +94,19 @@ class _NarrowLinear(torch.autograd.Function):
     def forward(ctx: Any, x: Tensor, w: Tensor, bias: Tensor | None) -> Tensor:
         wt = _transposed(w)
         ctx.save_for_backward(x, wt)
-        ctx.has_bias = bias is not None
         return _narrow_forward(x, wt, bias)
 
     @staticmethod
+    @torch.autograd.function.once_differentiable
     def backward(ctx: Any, g: Tensor) -> tuple[Tensor | None, ...]:
         x, wt = ctx.saved_tensors
-        need_x, need_w, need_b = ctx.needs_input_grad
+        need_x, need_w, need_b = ctx.needs_input_grad  # need_b only with a bias
         gx = gw = gb = None
         if need_x:
             gx = g * wt if wt.shape[1] == 1 else torch.bmm(g, wt)
         if need_w:
             gw = torch.bmm(g.transpose(1, 2), x).transpose(1, 2)
-        if need_b and ctx.has_bias:
+        if need_b:
             gb = g.sum(dim=1, keepdim=True)
         return gx, gw, gb
 
@@ -199,9 +200,9 @@ class AgentMLP(nn.Module):
         """``own`` (M, B, e) (unshared networks with a second input of M blocks of e, a joint
         action): agent j's network reads ``extra`` with its own block j moved by ``own[j]``,
         ``(A + own_j in block j) W_e = A W_e + own_j W_e[block j]``. The shared A W_e is one
-        product with a free view of A, and the gradient reaches ``own`` through an (B, e)
-        product, where building the M mixed copies of A would cost a ``where`` and a product
-        with an e * M-wide gradient."""
+        product with a free view of A, and the gradient reaches ``own`` through a product
+        e wide, where building the M mixed copies of A would cost a ``where`` and a gradient
+        product e * M wide."""
         b = x.shape[-2]
         e = self._rows(extra, with_id=False) if extra is not None else None
         rows = self._rows(x, with_id=True)
@@ -300,7 +301,8 @@ class Critic(nn.Module):
 
     Centralized (eqs. 20-22): Q_j(X, A) with X the joint observation O, flattened (or the global
     state) and A the joint action, (B, x_dim) and (B, M*act_dim), or (M, B, M*act_dim) when each
-    agent's copy of A differs (the actor update, eq. 24). Local (IDDPG): Q_j(o_j, a_j) on
+    agent's copy of A differs (eq. 24 where :meth:`own_action_values` does not apply). Local
+    (IDDPG): Q_j(o_j, a_j) on
     (M, B, obs_dim) and (M, B, act_dim). The first layer is ``x W_x + a W_a + b``, i.e. one
     layer on the concatenation.
     """
