@@ -2,10 +2,10 @@
 
 MKL's batched GEMM can be much slower for a result a few columns wide (G, B, o) than for its
 transpose (G, o, B); this prints both for the narrow layers of the 64-wide update (the critics'
-value, o = 1; the actor's action, o = 2-3; the critics' action input, o = 9), for the forward
-product, the weight gradient and the input gradient; then a whole layer forward and backward,
-plain ``bmm`` under autograd against ``StackedLinear``'s narrow path. docs/performance.md, 'On
-another host' and 'Thirteenth round'.
+value, o = 1; the actor's action, o = 2-3; the critics' action input, o = 9) and for o = 15 and
+16, either side of the narrow path's threshold: the forward product, the weight gradient and the
+input gradient. Then a whole layer forward and backward, plain ``bmm`` under autograd against
+``StackedLinear``'s narrow path. docs/performance.md, 'On another host' and 'Thirteenth round'.
 
     .venv/bin/python scripts/bench_narrow_gemm.py
 """
@@ -67,7 +67,7 @@ def main() -> int:
     gen = torch.Generator().manual_seed(0)
     h = torch.randn(3, 256, 64, generator=gen)
     print("median us, (G, B, in) = (3, 256, 64): as written | transposed")
-    for o in (1, 2, 3, 9):
+    for o in (1, 2, 3, 9, 15, 16):
         print(row(h, torch.randn(3, 64, o, generator=gen), torch.randn(3, 256, o, generator=gen)))
     for o in (1, 3, 16):
         print(layer_row(o, gen))

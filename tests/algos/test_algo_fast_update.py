@@ -33,7 +33,9 @@ def _ref_linear(self: StackedLinear, x: Tensor) -> Tensor:
     return torch.baddbmm(self.bias, x, self.weight)
 
 
-def _ref_mlp(self: StackedMLP, x: Tensor, extra: Tensor | None = None) -> Tensor:
+def _ref_mlp(self: StackedMLP, x: Tensor, extra: Tensor | None = None,
+             extra2: tuple[Tensor, Tensor] | None = None) -> Tensor:
+    assert extra2 is None  # the reference builds eq. 24's mixed actions (_ref_actor_values)
     for i, layer in enumerate(self.layers):
         h = _ref_linear(layer, x)
         if i == 0 and self.extra is not None:

@@ -40,7 +40,7 @@ def clip_grad_per_network(params: list[nn.Parameter], max_norm: float) -> Tensor
     # parameter and one multiply for all of them
     norm = torch.linalg.vector_norm(torch.stack(
         [torch.linalg.vector_norm(g, dim=_DIMS[g.dim()]) for g in grads]), dim=0)
-    # max_norm / (norm + 1e-6), clamped at 1, in place: the ops `max_norm / tensor` runs
+    # min(1, max_norm / (norm + 1e-6)) with the ops `max_norm / tensor` runs, in place
     scale = norm.add(1e-6).reciprocal_().mul_(max_norm).clamp_(max=1.0)
     views = {d: scale.view(_VIEWS[d]) for d in {g.dim() for g in grads}}
     torch._foreach_mul_(grads, [views[g.dim()] for g in grads])

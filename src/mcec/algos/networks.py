@@ -63,8 +63,8 @@ class StackedLinear(nn.Module):
 
 
 # Below this many outputs a layer's products run in the orientation MKL is fast at on CPU:
-# (G, B, 64) x (G, 64, k) takes 55-115 us for k < 16 and (G, k, 64) x (G, 64, B) 14-32 us (B =
-# 256, one thread; k = 16 is as fast either way). scripts/bench_narrow_gemm.py measures it.
+# (G, B, 64) x (G, 64, k) is several times slower than (G, k, 64) x (G, 64, B) for small k, and
+# as fast at k = 16 (scripts/bench_narrow_gemm.py prints both; docs/performance.md).
 NARROW_OUT = 16
 
 
@@ -214,8 +214,8 @@ class AgentMLP(nn.Module):
             w_own = blocks.diagonal(dim1=1, dim2=2).permute(0, 3, 1, 2)  # (K, M, e, H)
             extra2 = (self._rows(own, with_id=False),
                       w_own.reshape(self.k * self.m, own.shape[-1], w.shape[-1]))
-        out = self.net.forward(rows, e) if extra2 is None else self.net.forward(rows, e, extra2)
-        return out.reshape(self.k, self.m, b, -1)  # forward, not __call__: no hooks, as above
+        # forward, not __call__: no hooks, as above
+        return self.net.forward(rows, e, extra2).reshape(self.k, self.m, b, -1)
 
 
 def pointer_weights(logits: Tensor, temperature: float, straight_through: bool) -> Tensor:
@@ -302,9 +302,8 @@ class Critic(nn.Module):
     Centralized (eqs. 20-22): Q_j(X, A) with X the joint observation O, flattened (or the global
     state) and A the joint action, (B, x_dim) and (B, M*act_dim), or (M, B, M*act_dim) when each
     agent's copy of A differs (eq. 24 where :meth:`own_action_values` does not apply). Local
-    (IDDPG): Q_j(o_j, a_j) on
-    (M, B, obs_dim) and (M, B, act_dim). The first layer is ``x W_x + a W_a + b``, i.e. one
-    layer on the concatenation.
+    (IDDPG): Q_j(o_j, a_j) on (M, B, obs_dim) and (M, B, act_dim). The first layer is
+    ``x W_x + a W_a + b``, i.e. one layer on the concatenation.
     """
 
     def __init__(self, num_agents: int, x_dim: int, a_dim: int, hidden: Sequence[int], *,
