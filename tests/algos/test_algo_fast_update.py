@@ -1,7 +1,7 @@
 """The update's fast paths compute what the plain autograd formulation computes.
 
-The reference below is the learner as it was before the throughput work: out-of-place
-``baddbmm`` layers and activations, ``expand``/``reshape`` rows, the per-parameter
+The reference below is the learner as it was before the throughput work: autograd through
+out-of-place ``baddbmm`` layers and activations, ``expand``/``reshape`` rows, the per-parameter
 ``pow().sum()`` clip and ``Optimizer.step()``. Each test runs a few updates both ways on a small
 random problem and compares every parameter and optimizer state.
 """
@@ -81,6 +81,7 @@ def reference(monkeypatch: pytest.MonkeyPatch) -> Iterator[None]:
         mp.setattr(learner_mod, "_adam_step", lambda opt: opt.step())
         mp.setattr(Learner, "_params", lambda self, net: list(net.parameters()))
         mp.setattr(Learner, "_actor_values", _ref_actor_values)
+        mp.setattr(Learner, "hand_backward_applies", lambda self: False)  # autograd throughout
         yield
 
 
@@ -134,8 +135,11 @@ CASES = [
 @pytest.mark.parametrize("case", CASES)
 def test_update_equals_reference_float64(case: dict, monkeypatch: pytest.MonkeyPatch) -> None:
     case = dict(case)
-    c = _cfg(case.pop("activation", "relu"), case.pop("shared", False), **case)
+    activation, shared = case.pop("activation", "relu"), case.pop("shared", False)
+    c = _cfg(activation, shared, **case)
     fast, fast_out = _run(c, torch.float64, 5)
+    # the hand-written backward (mcec.algos.backprop) where it applies, autograd elsewhere
+    assert fast.by_hand is (activation in ("relu", "tanh") and not shared)
     with reference(monkeypatch):
         ref, ref_out = _run(c, torch.float64, 5)
     _assert_same_learners(fast, ref, rtol=1e-10, atol=1e-12)

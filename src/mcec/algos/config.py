@@ -323,6 +323,12 @@ class TrainConfig(_Frozen):
     tensorboard: bool = Field(True, description="Write TensorBoard event files.")
     device: str = Field("cpu", description="torch device: cpu, cuda, cuda:1, ...")
     torch_threads: int = Field(1, ge=1, le=256, description="torch.set_num_threads for the run.")
+    hand_backward: bool = Field(
+        True, description="Compute the update's gradients with the hand-written backward "
+        "passes of mcec.algos.backprop where they apply (unshared MLP actors with the tanh head "
+        "and MLP critics, ReLU or tanh, no set-network terms): the same kernels as autograd "
+        "without its graph, ~20 % faster per update at 64 wide. false: autograd always."
+    )
     env_overrides: dict[str, Any] = Field(
         default_factory=dict, description="Dotted env overrides the run applies on top of the "
         "preset (e.g. observation.see_teammates); stored in the resolved config."

@@ -18,13 +18,15 @@ import numpy as np
 import torch
 from numpy.typing import NDArray
 from torch import Tensor, nn
+from torch.nn.modules import module as _module
 from torch.optim import optimizer as _optim
 
+from mcec.algos import backprop
 from mcec.algos.buffer import Batch
 from mcec.algos.config import TrainConfig
 from mcec.algos.features import NodeFeatures
 from mcec.algos.models import AnyActor, make_actor, make_critic
-from mcec.algos.networks import Critic
+from mcec.algos.networks import Actor, Critic
 from mcec.algos.set_networks import SetActor, SetCritic, node_commands
 from mcec.algos.spec import AgentSpec
 
@@ -181,6 +183,32 @@ class Learner:
         self.critic_opt = torch.optim.Adam(self.critic.parameters(), lr=cfg.critic_lr, fused=True)
         self.num_updates = 0
         self._eye = torch.eye(m, dtype=torch.bool, device=self.device)
+        self.by_hand = cfg.hand_backward and self.hand_backward_applies()
+
+    def _hand(self) -> bool:
+        """Use :mod:`mcec.algos.backprop` now: it applies, and no hooks would miss it. The
+        hand-written passes call neither the modules nor autograd, so module hooks on the four
+        networks (or global ones) and gradient hooks on the trained parameters would not run."""
+        if not self.by_hand:
+            return False
+        nets = (self.actor, self.critic, self.actor_target, self.critic_target)
+        return not (
+            _module._global_forward_hooks or _module._global_forward_pre_hooks
+            or _module._global_backward_hooks or _module._global_backward_pre_hooks
+            or any(n._forward_hooks or n._forward_pre_hooks or n._backward_hooks
+                   or n._backward_pre_hooks for n in nets)
+            or any(p._backward_hooks or p._post_accumulate_grad_hooks
+                   for net in (self.actor, self.critic) for p in self._params(net)))
+
+    def hand_backward_applies(self) -> bool:
+        """Whether :mod:`mcec.algos.backprop` covers this learner's update: unshared MLP
+        actors (tanh head) and critics with ReLU or tanh, and none of the actor-loss terms
+        or critic penalties that need the set networks."""
+        cfg, actor, critic = self.cfg, self.actor, self.critic
+        return (isinstance(actor, Actor) and actor.head == "mlp" and not actor.mlp.shared
+                and isinstance(critic, Critic) and not critic.mlp.shared
+                and cfg.network.activation in backprop.BACKWARD and cfg.cql_alpha == 0
+                and cfg.prior_kl == 0 and cfg.pointer_gradient == "deterministic")
 
     # ------------------------------------------------------------------ critic inputs
     def _joint(self, x: Tensor) -> Tensor:
@@ -235,16 +263,22 @@ class Learner:
         """
         cfg = self.cfg
         z = self.td_target(batch)
-        q = self.critic(*self.critic_input(batch.obs, batch.actions, batch.state))  # (K, M, W)
-        # Eq. 21 per agent and head, summed: sum over heads, agents and the batch of squared
-        # errors, over W (one fused kernel forward and backward)
-        critic_loss = nn.functional.mse_loss(q, z.expand_as(q), reduction="sum") / q.shape[-1]
+        inputs = self.critic_input(batch.obs, batch.actions, batch.state)
         cql = None
-        if cfg.cql_alpha > 0:
-            cql = self._conservative(batch, q)
-            critic_loss = critic_loss + cfg.cql_alpha * cql
-        _drop_grads(self._params(self.critic))
-        critic_loss.backward()
+        if self._hand():
+            assert isinstance(self.critic, Critic)
+            with torch.no_grad():
+                q, critic_loss = backprop.critic_loss_grads(self.critic, *inputs, z)
+        else:
+            q = self.critic(*inputs)  # (K, M, W)
+            # Eq. 21 per agent and head, summed: sum over heads, agents and the batch of
+            # squared errors, over W (one fused kernel forward and backward)
+            critic_loss = nn.functional.mse_loss(q, z.expand_as(q), reduction="sum") / q.shape[-1]
+            if cfg.cql_alpha > 0:
+                cql = self._conservative(batch, q)
+                critic_loss = critic_loss + cfg.cql_alpha * cql
+            _drop_grads(self._params(self.critic))
+            critic_loss.backward()
         if cfg.grad_clip_norm is not None:
             clip_grad_per_network(self._params(self.critic), cfg.grad_clip_norm)
         _adam_step(self.critic_opt)
@@ -256,7 +290,7 @@ class Learner:
         if self.num_updates <= cfg.critic_warmup_updates:
             self.soft_update(actors=False)
         elif self.num_updates % cfg.actor_delay == 0:
-            out["actor_loss"] = self._actor_step(batch, out)
+            out["actor_loss"] = self._actor_step(batch, out, inputs)
             self.soft_update()
         return out
 
@@ -266,20 +300,43 @@ class Learner:
         (M, W); with twin critics the minimum of the two target heads. For n-step transitions
         r_j is the discounted sum of h rewards and gamma is gamma^h (``batch.discount``)."""
         cfg = self.cfg
-        next_a = self.actor_target(batch.next_obs)  # eq. 23, (M, W, A)
+        hand = self._hand()  # the same kernels without the modules' calls
+        actor, critic = self.actor_target, self.critic_target
+        if hand:
+            assert isinstance(actor, Actor) and isinstance(critic, Critic)
+            next_a = backprop.actor_forward(actor, batch.next_obs)[0]
+        else:
+            next_a = actor(batch.next_obs)  # eq. 23, (M, W, A)
         if cfg.smoothing:  # target policy smoothing, clipped to the action bounds
             eps = torch.randn(next_a.shape, generator=self.gen).to(self.device)
             eps = (eps * cfg.target_noise).clamp(-cfg.target_noise_clip, cfg.target_noise_clip)
             next_a = (next_a + eps).clamp(-1.0, 1.0)
-        q_next = self.critic_target(*self.critic_input(batch.next_obs, next_a, batch.next_state))
+        target_in = self.critic_input(batch.next_obs, next_a, batch.next_state)
+        if hand:
+            assert isinstance(critic, Critic)
+            q_next = backprop.critic_forward(critic, *target_in)[0]
+        else:
+            q_next = critic(*target_in)
         q_next = q_next.min(dim=0).values if cfg.twin_critics else q_next[0]
         # Bootstrap unless the episode *terminated*: a truncation at the step limit is not a
         # terminal state of the MDP, so its next value counts.
         gamma = cfg.gamma if batch.discount is None else batch.discount  # gamma^h, n-step
         return cfg.reward_scale * batch.rewards + gamma * (1.0 - batch.terminated) * q_next
 
-    def _actor_step(self, batch: Batch, stats: dict[str, Tensor] | None = None) -> Tensor:
+    def _actor_step(self, batch: Batch, stats: dict[str, Tensor] | None = None,
+                    inputs: tuple[Tensor, Tensor] | None = None) -> Tensor:
+        """One step of every actor (eq. 24); ``inputs``: :meth:`critic_input` of ``batch``
+        when the caller has it. Returns the loss per agent."""
         cfg = self.cfg
+        if self._hand():
+            assert isinstance(self.actor, Actor) and isinstance(self.critic, Critic)
+            x, a = inputs or self.critic_input(batch.obs, batch.actions, batch.state)
+            with torch.no_grad():
+                loss, q_pi = backprop.actor_loss_grads(
+                    self.actor, self.critic, batch.obs, x, a, batch.actions, cfg.action_reg,
+                    cfg.bc_alpha)
+            self._step_actors()
+            return loss / q_pi.shape[0]
         critic_params = self._params(self.critic)
         for p in critic_params:  # the actor loss must not build critic weight grads
             p.requires_grad_(False)
@@ -314,14 +371,18 @@ class Learner:
             loss = loss + cfg.prior_kl * kl.sum()
         _drop_grads(self._params(self.actor))
         loss.backward()
-        if cfg.grad_clip_norm is not None:
-            clip_grad_per_network(self._params(self.actor), cfg.grad_clip_norm)
-        _adam_step(self.actor_opt)
+        self._step_actors()
         for p in critic_params:
             p.requires_grad_(True)
         if kl is not None and stats is not None:
             stats["prior_kl"] = kl.detach().mean()
         return loss.detach() / q_pi.shape[0]
+
+    def _step_actors(self) -> None:
+        """Clip the actors' gradients and take the Adam step."""
+        if self.cfg.grad_clip_norm is not None:
+            clip_grad_per_network(self._params(self.actor), self.cfg.grad_clip_norm)
+        _adam_step(self.actor_opt)
 
     def _actor_values(self, batch: Batch, mu: Tensor) -> Tensor:
         """Q_j(O, A with a_{u_j} = mu_j(o_j)) of the first head, (M, W) (eq. 24)."""

@@ -208,14 +208,19 @@ class AgentMLP(nn.Module):
         rows = self._rows(x, with_id=True)
         extra2 = None
         if own is not None:
-            assert self.net.extra is not None and not self.shared, "own needs unshared networks"
-            w = self.net.extra.weight  # (K M, M e, H): agent j's block j of rows is its own
-            blocks = w.view(self.k, self.m, self.m, own.shape[-1], w.shape[-1])
-            w_own = blocks.diagonal(dim1=1, dim2=2).permute(0, 3, 1, 2)  # (K, M, e, H)
-            extra2 = (self._rows(own, with_id=False),
-                      w_own.reshape(self.k * self.m, own.shape[-1], w.shape[-1]))
+            extra2 = (self._rows(own, with_id=False), self.own_weights())
         # forward, not __call__: no hooks, as above
         return self.net.forward(rows, e, extra2).reshape(self.k, self.m, b, -1)
+
+    def own_weights(self) -> Tensor:
+        """The rows of every network's second-input weight that read its own agent's block,
+        (K M, e, H) with e = extra_dim / M: network (k, j)'s rows j e .. (j + 1) e."""
+        assert self.net.extra is not None and not self.shared, "own needs unshared networks"
+        w = self.net.extra.weight  # (K M, M e, H): agent j's block j of rows is its own
+        e = w.shape[1] // self.m
+        blocks = w.view(self.k, self.m, self.m, e, w.shape[-1])
+        w_own = blocks.diagonal(dim1=1, dim2=2).permute(0, 3, 1, 2)  # (K, M, e, H)
+        return w_own.reshape(self.k * self.m, e, w.shape[-1])
 
 
 def pointer_weights(logits: Tensor, temperature: float, straight_through: bool) -> Tensor:
