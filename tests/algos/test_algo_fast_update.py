@@ -15,6 +15,7 @@ import pytest
 import torch
 from torch import Tensor, nn
 
+import mcec.algos.flat as flat_mod
 import mcec.algos.learner as learner_mod
 from mcec.algos import NetworkConfig, TrainConfig
 from mcec.algos.buffer import Batch
@@ -168,8 +169,17 @@ def test_reference_is_not_vacuous(monkeypatch: pytest.MonkeyPatch) -> None:
             p.grad[0].mul_(1.5)
         return norm
 
+    real_flat_clip = flat_mod.clip_
+
+    def broken_flat_clip(flat: flat_mod.FlatNet, max_norm: float) -> Tensor:
+        norm = real_flat_clip(flat, max_norm)
+        assert flat.grad is not None
+        flat.grad[0].mul_(1.5)
+        return norm
+
     ref, _ = _run(c, torch.float64, 3)
     monkeypatch.setattr(learner_mod, "clip_grad_per_network", broken_clip)
+    monkeypatch.setattr(flat_mod, "clip_", broken_flat_clip)
     broken, _ = _run(c, torch.float64, 3)
     with pytest.raises(AssertionError):
         _assert_same_learners(broken, ref, rtol=1e-10, atol=1e-12)

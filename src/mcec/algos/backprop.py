@@ -131,37 +131,52 @@ def mlp_forward(net: StackedMLP, x: Tensor, extra: Tensor | None = None,
     return _layer_forward(last, x, g, cpu), Tape(tuple(inputs), extra, extra2, g)
 
 
+def _sum_into(bias: nn.Parameter | None, g: Tensor) -> None:
+    """The bias gradient, sum_B g (G, 1, out), into ``bias.grad``."""
+    if bias is None:
+        return
+    if bias.grad is None:
+        bias.grad = g.sum(dim=1, keepdim=True)
+    else:
+        torch.sum(g, dim=1, keepdim=True, out=bias.grad)
+
+
 def _layer_backward(layer: _Layer, x: Tensor, g: Tensor, groups: int, params: bool,
                     need_x: bool, cpu: bool) -> Tensor | None:
     """Gradients of ``x W + b`` for upstream ``g`` (G, B, out): W's and b's into the
-    parameters' ``.grad`` (``params``), and x's returned (``need_x``). Narrow layers as
+    parameters' ``.grad`` (``params``; written into the tensors there, where there are any),
+    and x's returned (``need_x``). Narrow layers as
     :class:`mcec.algos.networks._NarrowLinear`'s backward, wide ones as autograd's ``bmm``."""
     narrow = layer.narrow and cpu
     if params:
-        if narrow:  # (g^T x)^T, the product in MKL's fast orientation, stored contiguous
-            gw = torch.empty_like(layer.weight, memory_format=torch.contiguous_format)
+        w, gw = layer.weight, layer.weight.grad
+        if narrow:  # (g^T x)^T, the product in MKL's fast orientation
+            if gw is None:
+                gw = w.grad = torch.empty_like(w, memory_format=torch.contiguous_format)
             torch.bmm(g.transpose(1, 2), x, out=gw.transpose(1, 2))
+        elif gw is None:
+            w.grad = torch.bmm(x.transpose(1, 2), g)
         else:
-            gw = torch.bmm(x.transpose(1, 2), g)
-        layer.weight.grad = gw
-        if layer.bias is not None:
-            layer.bias.grad = g.sum(dim=1, keepdim=True)
+            torch.bmm(x.transpose(1, 2), g, out=gw)
+        _sum_into(layer.bias, g)
     if not need_x:
         return None
-    w = _first(layer.weight, groups)
+    wg = _first(layer.weight, groups)
     if narrow:
-        wt = _transposed(w)
+        wt = _transposed(wg)
         return g * wt if wt.shape[1] == 1 else torch.bmm(g, wt)
-    return torch.bmm(g, w.transpose(1, 2))
+    return torch.bmm(g, wg.transpose(1, 2))
 
 
 def mlp_backward(net: StackedMLP, tape: Tape, g: Tensor, *, params: bool = True,
                  x: bool = False, extra: bool = False, extra2: bool = False) -> Grads:
     """Back-propagate ``g`` = dL/d(output) (G, B, out) through the forward that made ``tape``.
 
-    ``params``: set every parameter's ``.grad`` to dL/d(it) (needs a tape of all G networks
-    without ``extra2``, whose weight is a view of ``extra``'s). ``x``, ``extra``, ``extra2``:
-    return dL/d(that input); for ``extra2`` = (e2, W2) the gradient of e2.
+    ``params``: dL/d(every parameter) into its ``.grad``, in place where it has one (a
+    :class:`mcec.algos.flat.FlatNet` gradient buffer), else as a new tensor. This needs a tape
+    of all G networks without ``extra2``, whose weight is a view of ``extra``'s. ``x``,
+    ``extra``, ``extra2``: return dL/d(that input); for ``extra2`` = (e2, W2) the gradient
+    of e2.
     """
     groups = tape.groups
     if params and (groups != net.groups or tape.extra2 is not None):
@@ -183,7 +198,10 @@ def mlp_backward(net: StackedMLP, tape: Tape, g: Tensor, *, params: bool = True,
     if plan.extra is not None:
         assert tape.extra is not None
         if params:
-            plan.extra.grad = torch.bmm(tape.extra.transpose(1, 2), gh)
+            if plan.extra.grad is None:
+                plan.extra.grad = torch.bmm(tape.extra.transpose(1, 2), gh)
+            else:
+                torch.bmm(tape.extra.transpose(1, 2), gh, out=plan.extra.grad)
         if extra:
             ge = torch.bmm(gh, _first(plan.extra, groups).transpose(1, 2))
         if extra2 and tape.extra2 is not None:

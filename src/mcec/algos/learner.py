@@ -19,12 +19,13 @@ import torch
 from numpy.typing import NDArray
 from torch import Tensor, nn
 from torch.nn.modules import module as _module
-from torch.optim import optimizer as _optim
 
 from mcec.algos import backprop
+from mcec.algos import flat as flat_mod
 from mcec.algos.buffer import Batch
 from mcec.algos.config import TrainConfig
 from mcec.algos.features import NodeFeatures
+from mcec.algos.flat import FlatNet, fused_adam_applies
 from mcec.algos.models import AnyActor, make_actor, make_critic
 from mcec.algos.networks import Actor, Critic
 from mcec.algos.set_networks import SetActor, SetCritic, node_commands
@@ -67,15 +68,7 @@ def _adam_step(opt: torch.optim.Optimizer) -> None:
     long as the kernel for these small networks."""
     group = opt.param_groups[0]
     params: list[Tensor] = group["params"]
-    if (len(opt.param_groups) != 1 or not isinstance(opt, torch.optim.Adam)
-            or not group.get("fused") or group.get("amsgrad") or group.get("maximize")
-            or group.get("differentiable") or group.get("capturable")
-            or group.get("decoupled_weight_decay")
-            or not all(isinstance(v, float) for v in (group["lr"], *group["betas"]))
-            or opt._optimizer_step_pre_hooks
-            or opt._optimizer_step_post_hooks or _optim._global_optimizer_pre_hooks
-            or _optim._global_optimizer_post_hooks or getattr(opt, "grad_scale", None) is not None
-            or getattr(opt, "found_inf", None) is not None):
+    if not fused_adam_applies(opt):
         _own_steps(opt)
         opt.step()
         return
@@ -262,10 +255,16 @@ class Learner:
         Returns detached scalar tensors (no host sync): losses, mean Q and target.
         """
         cfg = self.cfg
-        z = self.td_target(batch)
+        hand = self._hand()
+        flats = None
+        if hand:
+            flats = self._flat_nets()
+        else:
+            self._release_flats()
+        z = self.td_target(batch, hand)
         inputs = self.critic_input(batch.obs, batch.actions, batch.state)
         cql = None
-        if self._hand():
+        if hand:
             assert isinstance(self.critic, Critic)
             with torch.no_grad():
                 q, critic_loss = backprop.critic_loss_grads(self.critic, *inputs, z)
@@ -279,28 +278,67 @@ class Learner:
                 critic_loss = critic_loss + cfg.cql_alpha * cql
             _drop_grads(self._params(self.critic))
             critic_loss.backward()
-        if cfg.grad_clip_norm is not None:
-            clip_grad_per_network(self._params(self.critic), cfg.grad_clip_norm)
-        _adam_step(self.critic_opt)
+        self._step(self.critic, self.critic_opt, flats)
         out = {"critic_loss": critic_loss.detach() / q.shape[1], "q": q[0].detach().mean(),
                "q_target": z.mean()}
         if cql is not None:
             out["cql_gap"] = cql.detach() / (q.shape[0] * q.shape[1])
         self.num_updates += 1
         if self.num_updates <= cfg.critic_warmup_updates:
-            self.soft_update(actors=False)
+            self.soft_update(actors=False, flats=flats)
         elif self.num_updates % cfg.actor_delay == 0:
-            out["actor_loss"] = self._actor_step(batch, out, inputs)
-            self.soft_update()
+            out["actor_loss"] = self._actor_step(batch, out, inputs, flats)
+            self.soft_update(flats=flats)
         return out
 
+    def _step(self, net: nn.Module, opt: torch.optim.Optimizer,
+              flats: dict[str, FlatNet] | None) -> None:
+        """Clip ``net``'s gradients and take ``opt``'s Adam step: on its flat buffers where
+        ``flats`` has them (:mod:`mcec.algos.flat`), else parameter by parameter."""
+        clip = self.cfg.grad_clip_norm
+        flat = flats.get("critic" if net is self.critic else "actor") if flats else None
+        if flat is not None:
+            if clip is not None:
+                flat_mod.clip_(flat, clip)
+            if flat_mod.adam_step(opt, flat):
+                return
+            self._release_flats()  # the optimizer's own step must not see the flat views
+        elif clip is not None:
+            clip_grad_per_network(self._params(net), clip)
+        _adam_step(opt)
+
+    _NETS = ("actor", "critic", "actor_target", "critic_target")
+
+    def _flat_nets(self) -> dict[str, FlatNet]:
+        """The four networks' :class:`~mcec.algos.flat.FlatNet`, made anew for any whose
+        parameters have left theirs (a ``.to()``, ``.data`` assigned)."""
+        flats: dict[str, FlatNet] = self.__dict__.setdefault("_flats", {})
+        for name in self._NETS:
+            f = flats.get(name)
+            if f is None or not f.intact():
+                if f is not None:
+                    f.release(self.critic_opt if name == "critic" else
+                              self.actor_opt if name == "actor" else None)
+                flats[name] = FlatNet(self._params(getattr(self, name)),
+                                      grads=not name.endswith("_target"))
+        return flats
+
+    def _release_flats(self) -> None:
+        """Back to ordinary parameters (and moments), for autograd and ``Optimizer.step``."""
+        flats: dict[str, FlatNet] = self.__dict__.get("_flats", {})
+        for name, f in flats.items():
+            f.release(self.critic_opt if name == "critic" else
+                      self.actor_opt if name == "actor" else None)
+        flats.clear()
+
     @torch.no_grad()
-    def td_target(self, batch: Batch) -> Tensor:
+    def td_target(self, batch: Batch, hand: bool | None = None) -> Tensor:
         """Eq. (22): z_j = s r_j + gamma (1 - terminated) Q'_j(O', mu'_1(o'_1), ..., mu'_M(o'_M)),
         (M, W); with twin critics the minimum of the two target heads. For n-step transitions
         r_j is the discounted sum of h rewards and gamma is gamma^h (``batch.discount``)."""
         cfg = self.cfg
-        hand = self._hand()  # the same kernels without the modules' calls
+        if hand is None:  # the same kernels without the modules' calls
+            hand = self._hand()
         actor, critic = self.actor_target, self.critic_target
         if hand:
             assert isinstance(actor, Actor) and isinstance(critic, Critic)
@@ -324,19 +362,23 @@ class Learner:
         return cfg.reward_scale * batch.rewards + gamma * (1.0 - batch.terminated) * q_next
 
     def _actor_step(self, batch: Batch, stats: dict[str, Tensor] | None = None,
-                    inputs: tuple[Tensor, Tensor] | None = None) -> Tensor:
-        """One step of every actor (eq. 24); ``inputs``: :meth:`critic_input` of ``batch``
-        when the caller has it. Returns the loss per agent."""
+                    inputs: tuple[Tensor, Tensor] | None = None,
+                    flats: dict[str, FlatNet] | None = None) -> Tensor:
+        """One step of every actor (eq. 24); ``inputs``: :meth:`critic_input` of ``batch``,
+        ``flats``: :meth:`_flat_nets`, when the caller (:meth:`update`) has them. Returns the
+        loss per agent."""
         cfg = self.cfg
-        if self._hand():
+        if flats or self._hand():
             assert isinstance(self.actor, Actor) and isinstance(self.critic, Critic)
+            flats = flats or self._flat_nets()
             x, a = inputs or self.critic_input(batch.obs, batch.actions, batch.state)
             with torch.no_grad():
                 loss, q_pi = backprop.actor_loss_grads(
                     self.actor, self.critic, batch.obs, x, a, batch.actions, cfg.action_reg,
                     cfg.bc_alpha)
-            self._step_actors()
+            self._step(self.actor, self.actor_opt, flats)
             return loss / q_pi.shape[0]
+        self._release_flats()
         critic_params = self._params(self.critic)
         for p in critic_params:  # the actor loss must not build critic weight grads
             p.requires_grad_(False)
@@ -371,18 +413,12 @@ class Learner:
             loss = loss + cfg.prior_kl * kl.sum()
         _drop_grads(self._params(self.actor))
         loss.backward()
-        self._step_actors()
+        self._step(self.actor, self.actor_opt, None)
         for p in critic_params:
             p.requires_grad_(True)
         if kl is not None and stats is not None:
             stats["prior_kl"] = kl.detach().mean()
         return loss.detach() / q_pi.shape[0]
-
-    def _step_actors(self) -> None:
-        """Clip the actors' gradients and take the Adam step."""
-        if self.cfg.grad_clip_norm is not None:
-            clip_grad_per_network(self._params(self.actor), self.cfg.grad_clip_norm)
-        _adam_step(self.actor_opt)
 
     def _actor_values(self, batch: Batch, mu: Tensor) -> Tensor:
         """Q_j(O, A with a_{u_j} = mu_j(o_j)) of the first head, (M, W) (eq. 24)."""
@@ -430,9 +466,18 @@ class Learner:
         return (w * q).sum(dim=-1), mu, pre, logits
 
     @torch.no_grad()
-    def soft_update(self, actors: bool = True) -> None:
+    def soft_update(self, actors: bool = True, flats: dict[str, FlatNet] | None = None) -> None:
         """Eq. (15): theta' <- tau theta + (1 - tau) theta' for every critic and, unless
-        ``actors`` is false, every actor."""
+        ``actors`` is false, every actor. ``flats``: :meth:`_flat_nets` of this update."""
+        if flats is None:
+            flats = self.__dict__.get("_flats", {})
+            if flats and not all(f.intact() for f in flats.values()):
+                flats = {}
+        pairs = [("critic_target", "critic"), *([("actor_target", "actor")] if actors else [])]
+        if flats:
+            torch._foreach_lerp_([flats[t].data for t, _ in pairs],
+                                 [flats[o].data for _, o in pairs], self.cfg.tau)
+            return
         targets: list[Tensor] = [*self._params(self.critic_target)]
         online: list[Tensor] = [*self._params(self.critic)]
         if actors:
