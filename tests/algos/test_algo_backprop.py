@@ -115,9 +115,9 @@ def test_unsupported_activation_is_refused() -> None:
 
 
 def _learner(**kw: object) -> Learner:
-    net = {k: kw.pop(k) for k in ("activation", "share_parameters") if k in kw}
-    cfg = TrainConfig(network=NetworkConfig(actor_hidden=(16, 12), **net),  # type: ignore[arg-type]
-                      **kw)  # type: ignore[arg-type]
+    net = {"actor_hidden": (16, 12)}
+    net |= {k: kw.pop(k) for k in ("activation", "share_parameters", "actor_hidden") if k in kw}
+    cfg = TrainConfig(network=NetworkConfig(**net), **kw)  # type: ignore[arg-type]
     return Learner(cfg, SPEC, torch.Generator().manual_seed(0))
 
 
@@ -130,6 +130,7 @@ def _learner(**kw: object) -> Learner:
     ({"activation": "elu"}, False),
     ({"share_parameters": True}, False),
     ({"hand_backward": False}, False),
+    ({"actor_hidden": ()}, False),
 ])
 def test_where_the_hand_backward_applies(kw: dict, applies: bool) -> None:
     assert _learner(**dict(kw)).by_hand is applies
@@ -137,8 +138,8 @@ def test_where_the_hand_backward_applies(kw: dict, applies: bool) -> None:
 
 def test_hooks_make_the_learner_use_the_modules() -> None:
     """The hand-written passes call neither the modules nor autograd; with a module hook on
-    one of the four networks, or a gradient hook on a trained parameter, the update goes
-    through them, so the hook runs."""
+    one of the four networks or inside one, or a gradient hook on a trained parameter, the
+    update goes through them, so the hook runs."""
     lr = _learner()
     assert lr._hand()
     calls: list[int] = []
@@ -153,6 +154,12 @@ def test_hooks_make_the_learner_use_the_modules() -> None:
         assert not lr._hand()
     finally:
         pre.remove()
+    inner = lr.actor.mlp.register_forward_pre_hook(lambda *_: calls.append(2))
+    assert not lr._hand()  # a hook inside a network counts too
+    lr.update(random_batch(SPEC, 8, torch.Generator().manual_seed(3)))
+    assert 2 in calls
+    inner.remove()
+    assert lr._hand()
     grads: list[torch.Tensor] = []
     tensor_hook = lr.actor.mlp.net.out.weight.register_hook(lambda g: grads.append(g))
     assert not lr._hand()
@@ -160,3 +167,9 @@ def test_hooks_make_the_learner_use_the_modules() -> None:
     assert grads  # autograd ran the actor's backward
     tensor_hook.remove()
     assert lr._hand()
+
+
+def test_no_hidden_layer_actor_trains_through_autograd() -> None:
+    lr = _learner(actor_hidden=())
+    assert not lr.by_hand
+    lr.update(random_batch(SPEC, 8, torch.Generator().manual_seed(4)))

@@ -101,6 +101,9 @@ def _run(c: TrainConfig, dtype: torch.dtype, updates: int) -> tuple[Learner, lis
     outs = []
     for _ in range(updates):
         b = random_batch(SPEC, 32, gen)
+        if c.critic_input == "state":  # global states for the critics
+            b = b._replace(state=torch.rand(32, SPEC.state_dim, generator=gen),
+                           next_state=torch.rand(32, SPEC.state_dim, generator=gen))
         b = b._replace(**{f: getattr(b, f).to(dtype) for f in b._fields
                           if getattr(b, f) is not None})
         outs.append(lr.update(b))
@@ -129,6 +132,8 @@ CASES = [
     pytest.param({"activation": "elu"}, id="elu-out-of-place"),
     pytest.param({"grad_clip_norm": None}, id="no-clip"),
     pytest.param({"bc_alpha": 2.5}, id="td3bc-term"),
+    pytest.param({"critic_input": "state", "algo": "matd3"}, id="state-critics-twin"),
+    pytest.param({"algo": "iddpg", "bc_alpha": 1.0}, id="local-td3bc"),
 ]
 
 

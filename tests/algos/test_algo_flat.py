@@ -227,3 +227,35 @@ def test_a_step_the_flat_adam_cannot_take_falls_back_mid_update() -> None:
             learner.update(b)
     _assert_same(lr, ref)
     assert float(lr.critic_opt.state[lr._params(lr.critic)[0]]["step"]) == 9.0
+
+
+def test_a_hand_checkpoint_resumes_into_the_autograd_update() -> None:
+    """A checkpoint written while the flat buffers were live holds contiguous tensors, so a
+    learner that resumes it with ``hand_backward: false`` (Optimizer.step's fused kernel)
+    takes the same steps as one that resumes a copy made contiguous by hand."""
+    batches = _batches(6)
+    a = _learner()
+    for b in batches[:3]:
+        a.update(b)
+    file = io.BytesIO()
+    torch.save(a.state_dict(), file)
+    file.seek(0)
+    state = torch.load(file, weights_only=True)
+
+    def tensors(x: object) -> list[torch.Tensor]:
+        if isinstance(x, torch.Tensor):
+            return [x]
+        if isinstance(x, dict):
+            return [t for v in x.values() for t in tensors(v)]
+        return []
+
+    assert all(t.is_contiguous() for t in tensors(state))
+    resumed, plain = _learner(hand_backward=False), _learner(hand_backward=False)
+    resumed.load_state_dict(state)
+    plain.load_state_dict(copy.deepcopy(state))
+    for b in batches[3:]:
+        resumed.update(b)
+        plain.update(b)
+        a.update(b)
+    _assert_same(resumed, plain)
+    _assert_same(resumed, a)  # and the flat update itself, to rounding

@@ -17,7 +17,8 @@ Call both under ``torch.no_grad()``.
 from __future__ import annotations
 
 import weakref
-from typing import Any, NamedTuple
+from collections.abc import Callable
+from typing import NamedTuple
 
 import torch
 from torch import Tensor, nn
@@ -33,16 +34,17 @@ from mcec.algos.networks import (
 )
 
 # Activations whose derivative is a function of their output (which the forward keeps).
-BACKWARD = {
+BACKWARD: dict[str, Callable[[Tensor, Tensor], Tensor]] = {
     "relu": lambda g, y: torch.ops.aten.threshold_backward(g, y, 0),
-    "tanh": torch.ops.aten.tanh_backward,
+    "tanh": lambda g, y: torch.ops.aten.tanh_backward(g, y),
 }
 
 
 class Tape(NamedTuple):
     """What :func:`mlp_forward` kept for the backward: the input of every affine layer
-    (the rows, then each hidden layer after its activation), the first layer's second input
-    ``extra`` and the correction ``extra2`` = (e2, W2), each (G, B, .)."""
+    (the rows, then each hidden layer after its activation), (G, B, .), the first layer's
+    second input ``extra`` (G, B, e) and the correction ``extra2`` = (e2 (G, B, e2),
+    W2 (G, e2, H))."""
 
     inputs: tuple[Tensor, ...]
     extra: Tensor | None
@@ -70,8 +72,8 @@ class _Plan(NamedTuple):
 
     layers: tuple[_Layer, ...]  # the hidden layers, then the output layer
     extra: nn.Parameter | None  # the first layer's second-input weight
-    act_: Any  # the in-place activation
-    backward: Any  # dL/d(pre-activation) from dL/d(output) and the output
+    act_: Callable[[Tensor], Tensor]  # the in-place activation
+    backward: Callable[[Tensor, Tensor], Tensor]  # dL/d(pre-act.) from dL/d(output), output
 
 
 _PLANS: weakref.WeakKeyDictionary[StackedMLP, _Plan] = weakref.WeakKeyDictionary()
@@ -174,9 +176,9 @@ def mlp_backward(net: StackedMLP, tape: Tape, g: Tensor, *, params: bool = True,
 
     ``params``: dL/d(every parameter) into its ``.grad``, in place where it has one (a
     :class:`mcec.algos.flat.FlatNet` gradient buffer), else as a new tensor. This needs a tape
-    of all G networks without ``extra2``, whose weight is a view of ``extra``'s. ``x``,
-    ``extra``, ``extra2``: return dL/d(that input); for ``extra2`` = (e2, W2) the gradient
-    of e2.
+    of all G networks without ``extra2``: W2 is a view of blocks of ``extra``'s weight, whose
+    gradient would need W2's added into those blocks, which is not done. ``x``, ``extra``,
+    ``extra2``: return dL/d(that input); for ``extra2`` = (e2, W2) the gradient of e2.
     """
     groups = tape.groups
     if params and (groups != net.groups or tape.extra2 is not None):
@@ -210,6 +212,27 @@ def mlp_backward(net: StackedMLP, tape: Tape, g: Tensor, *, params: bool = True,
 
 
 # ----------------------------------------------------------------------------- the update's steps
+def actor_loss(q_pi: Tensor, mu: Tensor, pre: Tensor, actions: Tensor, action_reg: float,
+               bc_alpha: float | None) -> tuple[Tensor, Tensor | None]:
+    """Eq. (24)'s actor loss summed over the agents, -sum_j mean_n Q_j, or with TD3+BC
+    (Fujimoto & Gu 2021) -sum_j (lambda_j mean_n Q_j - mean_n ||mu_j - a_j||^2) with
+    lambda_j = bc_alpha / mean_n |Q_j| (detached, so the pull toward the buffer's actions keeps
+    its weight at any Q scale), plus action_reg times the mean over (n, i) of pre^2 per agent
+    (keeps tanh, or the pointer's softmax, unsaturated). ``q_pi`` (M, W), ``mu``, ``actions``
+    (M, W, act_dim), ``pre`` (M, W, .). Returns the loss and lambda (M,) (None without
+    TD3+BC). The learner's autograd update differentiates it; :func:`actor_loss_grads` uses
+    its value."""
+    lam = None
+    if bc_alpha is not None:
+        lam = bc_alpha / q_pi.abs().mean(dim=-1).detach().clamp(min=1e-6)
+        bc = (mu - actions).pow(2).sum(dim=-1).mean(dim=-1)  # (M,)
+        neg_q = -(lam * q_pi.mean(dim=-1) - bc).sum()
+    else:  # -sum_j mean_n q_j as one sum: every agent has the same W rows
+        neg_q = q_pi.sum() * (-1.0 / q_pi.shape[-1])
+    reg = action_reg / (pre.shape[1] * pre.shape[2])
+    return neg_q + pre.pow(2).sum() * reg, lam
+
+
 def actor_forward(actor: Actor, obs: Tensor) -> tuple[Tensor, Tensor, Tape]:
     """``actor.act_and_pre(obs)`` of an unshared MLP-head actor: mu (M, W, act_dim), the MLP
     outputs u and the tape."""
@@ -261,22 +284,16 @@ def actor_loss_grads(actor: Actor, critic: Critic, obs: Tensor, x: Tensor, a: Te
         q, tape_c = mlp_forward(cm.net, x, mu, groups=m)
     q_pi = q.squeeze(-1)  # (M, W): the first head's networks are the first M
     w = q_pi.shape[-1]
-    reg = action_reg / (u.shape[1] * u.shape[2])
-    if bc_alpha is not None:  # lambda Q - (mu - a)^2, lambda = alpha / mean |Q| per agent
-        lam = bc_alpha / q_pi.abs().mean(dim=-1).clamp(min=1e-6)
-        diff = mu - actions
-        bc = diff.pow(2).sum(dim=-1).mean(dim=-1)
-        neg_q = -(lam * q_pi.mean(dim=-1) - bc).sum()
-        gq = (lam * (-1.0 / w)).view(m, 1, 1).expand(m, w, 1)
-    else:
-        neg_q = q_pi.sum() * (-1.0 / w)
-        gq = q_pi.new_full((1, 1, 1), -1.0 / w).expand(m, w, 1)
-    loss = neg_q + u.pow(2).sum() * reg
+    loss, lam = actor_loss(q_pi, mu, u, actions, action_reg, bc_alpha)
+    # dL/dQ_jn = -lambda_j / W (TD3+BC) or -1 / W
+    gq = (q_pi.new_full((1, 1, 1), -1.0 / w) if lam is None
+          else (lam * (-1.0 / w)).view(m, 1, 1)).expand(m, w, 1)
     grads = mlp_backward(cm.net, tape_c, gq, params=False, extra=not joint, extra2=joint)
     g_mu = grads.extra2 if joint else grads.extra
     assert g_mu is not None
-    if bc_alpha is not None:
-        g_mu = g_mu.add_(diff, alpha=2.0 / w)
+    if lam is not None:  # d/dmu of the mean over W of (mu - a)^2
+        g_mu = g_mu.add_(mu - actions, alpha=2.0 / w)
+    reg = action_reg / (u.shape[1] * u.shape[2])
     g_u = torch.ops.aten.tanh_backward(g_mu, mu)
     if reg:
         g_u = g_u.add_(u, alpha=2.0 * reg)

@@ -325,9 +325,11 @@ class TrainConfig(_Frozen):
     torch_threads: int = Field(1, ge=1, le=256, description="torch.set_num_threads for the run.")
     hand_backward: bool = Field(
         True, description="Compute the update's gradients with the hand-written backward "
-        "passes of mcec.algos.backprop where they apply (unshared MLP actors with the tanh head "
-        "and MLP critics, ReLU or tanh, no set-network terms): the same kernels as autograd "
-        "without its graph, ~20 % faster per update at 64 wide. false: autograd always."
+        "passes of mcec.algos.backprop, and step each network on the flat buffers of "
+        "mcec.algos.flat, where they apply (unshared MLP actors with the tanh head and MLP "
+        "critics, ReLU or tanh, no set-network terms, no hooks): the same products as "
+        "autograd without its graph, 1.13-1.16x the update's speed at 64 wide "
+        "(docs/performance.md). Equal to autograd's update to rounding. false: autograd always."
     )
     env_overrides: dict[str, Any] = Field(
         default_factory=dict, description="Dotted env overrides the run applies on top of the "

@@ -12,7 +12,9 @@ PyTorch's fused Adam reads each parameter's memory as if contiguous, so it must 
 these views: :func:`adam_step` runs the kernel on the whole buffers, and
 :meth:`FlatNet.release` makes the parameters ordinary contiguous tensors again before any other
 optimizer step (:class:`mcec.algos.learner.Learner` does so whenever it leaves the
-hand-written update).
+hand-written update, through :func:`refresh` and :func:`release_all`). State dicts of views
+are made contiguous before they are saved (:func:`contiguous`): ``torch.save`` of a view writes
+its whole buffer, and a loaded view would reach the fused kernel.
 """
 
 from __future__ import annotations
@@ -20,6 +22,8 @@ from __future__ import annotations
 import torch
 from torch import Tensor, nn
 from torch.optim import optimizer as _optim
+
+Optimizers = dict[str, torch.optim.Optimizer]
 
 
 class FlatNet:
@@ -163,3 +167,35 @@ def fused_adam_applies(opt: torch.optim.Optimizer) -> bool:
         or _optim._global_optimizer_pre_hooks or _optim._global_optimizer_post_hooks
         or getattr(opt, "grad_scale", None) is not None
         or getattr(opt, "found_inf", None) is not None)
+
+
+def refresh(flats: dict[str, FlatNet], nets: dict[str, list[nn.Parameter]],
+            opts: Optimizers) -> dict[str, FlatNet]:
+    """``flats`` with a :class:`FlatNet` for each of ``nets`` (name -> parameters), made anew
+    for any whose parameters have left theirs (a ``.to()``, ``.data`` assigned). Networks with
+    an optimizer in ``opts`` get gradient buffers; the others (targets) none."""
+    for name, params in nets.items():
+        f = flats.get(name)
+        if f is None or not f.intact():
+            if f is not None:
+                f.release(opts.get(name))
+            flats[name] = FlatNet(params, grads=name in opts)
+    return flats
+
+
+def release_all(flats: dict[str, FlatNet], opts: Optimizers) -> None:
+    """:meth:`FlatNet.release` of every network in ``flats``, which is emptied."""
+    for name, f in flats.items():
+        f.release(opts.get(name))
+    flats.clear()
+
+
+def contiguous(state: object) -> object:
+    """A (nested) state dict with every tensor contiguous (a copy where it was a view)."""
+    if isinstance(state, Tensor):
+        return state.contiguous()
+    if isinstance(state, dict):
+        return type(state)((k, contiguous(v)) for k, v in state.items())
+    if isinstance(state, list):
+        return [contiguous(v) for v in state]
+    return state

@@ -68,6 +68,9 @@ def _adam_step(opt: torch.optim.Optimizer) -> None:
     long as the kernel for these small networks."""
     group = opt.param_groups[0]
     params: list[Tensor] = group["params"]
+    if not all(p.is_contiguous() for p in params):
+        # mcec.algos.flat's views: PyTorch's fused Adam would read them as contiguous
+        raise RuntimeError("Adam step on non-contiguous parameters (flat buffers not released)")
     if not fused_adam_applies(opt):
         _own_steps(opt)
         opt.step()
@@ -177,28 +180,35 @@ class Learner:
         self.num_updates = 0
         self._eye = torch.eye(m, dtype=torch.bool, device=self.device)
         self.by_hand = cfg.hand_backward and self.hand_backward_applies()
+        self._flats: dict[str, FlatNet] = {}  # mcec.algos.flat buffers of the hand update
 
     def _hand(self) -> bool:
-        """Use :mod:`mcec.algos.backprop` now: it applies, and no hooks would miss it. The
-        hand-written passes call neither the modules nor autograd, so module hooks on the four
-        networks (or global ones) and gradient hooks on the trained parameters would not run."""
-        if not self.by_hand:
+        """Use :mod:`mcec.algos.backprop` now: it applies, the optimizers' step is the fused
+        kernel alone (:func:`mcec.algos.flat.fused_adam_applies`: no step hooks), and no hooks
+        would miss it. The hand-written passes call neither the modules nor autograd, so module
+        hooks anywhere in the four networks (or global ones) and gradient hooks on the trained
+        parameters would not run."""
+        if not (self.by_hand and fused_adam_applies(self.critic_opt)
+                and fused_adam_applies(self.actor_opt)):
             return False
-        nets = (self.actor, self.critic, self.actor_target, self.critic_target)
+        mods: list[nn.Module] = self.__dict__.get("_modules_list") or self.__dict__.setdefault(
+            "_modules_list", [m for net in (self.actor, self.critic, self.actor_target,
+                                            self.critic_target) for m in net.modules()])
         return not (
             _module._global_forward_hooks or _module._global_forward_pre_hooks
             or _module._global_backward_hooks or _module._global_backward_pre_hooks
-            or any(n._forward_hooks or n._forward_pre_hooks or n._backward_hooks
-                   or n._backward_pre_hooks for n in nets)
+            or any(m._forward_hooks or m._forward_pre_hooks or m._backward_hooks
+                   or m._backward_pre_hooks for m in mods)
             or any(p._backward_hooks or p._post_accumulate_grad_hooks
                    for net in (self.actor, self.critic) for p in self._params(net)))
 
     def hand_backward_applies(self) -> bool:
         """Whether :mod:`mcec.algos.backprop` covers this learner's update: unshared MLP
-        actors (tanh head) and critics with ReLU or tanh, and none of the actor-loss terms
-        or critic penalties that need the set networks."""
+        actors (tanh head, at least one hidden layer) and critics with ReLU or tanh, and none
+        of the actor-loss terms or critic penalties that need the set networks."""
         cfg, actor, critic = self.cfg, self.actor, self.critic
         return (isinstance(actor, Actor) and actor.head == "mlp" and not actor.mlp.shared
+                and len(actor.mlp.net.layers) > 0
                 and isinstance(critic, Critic) and not critic.mlp.shared
                 and cfg.network.activation in backprop.BACKWARD and cfg.cql_alpha == 0
                 and cfg.prior_kl == 0 and cfg.pointer_gradient == "deterministic")
@@ -307,29 +317,19 @@ class Learner:
             clip_grad_per_network(self._params(net), clip)
         _adam_step(opt)
 
-    _NETS = ("actor", "critic", "actor_target", "critic_target")
-
     def _flat_nets(self) -> dict[str, FlatNet]:
-        """The four networks' :class:`~mcec.algos.flat.FlatNet`, made anew for any whose
-        parameters have left theirs (a ``.to()``, ``.data`` assigned)."""
-        flats: dict[str, FlatNet] = self.__dict__.setdefault("_flats", {})
-        for name in self._NETS:
-            f = flats.get(name)
-            if f is None or not f.intact():
-                if f is not None:
-                    f.release(self.critic_opt if name == "critic" else
-                              self.actor_opt if name == "actor" else None)
-                flats[name] = FlatNet(self._params(getattr(self, name)),
-                                      grads=not name.endswith("_target"))
-        return flats
+        """The four networks' :class:`~mcec.algos.flat.FlatNet` (:func:`flat.refresh`)."""
+        nets = {name: self._params(getattr(self, name))
+                for name in ("actor", "critic", "actor_target", "critic_target")}
+        return flat_mod.refresh(self._flats, nets, self._opts())
 
     def _release_flats(self) -> None:
         """Back to ordinary parameters (and moments), for autograd and ``Optimizer.step``."""
-        flats: dict[str, FlatNet] = self.__dict__.get("_flats", {})
-        for name, f in flats.items():
-            f.release(self.critic_opt if name == "critic" else
-                      self.actor_opt if name == "actor" else None)
-        flats.clear()
+        if self._flats:
+            flat_mod.release_all(self._flats, self._opts())
+
+    def _opts(self) -> flat_mod.Optimizers:
+        return {"actor": self.actor_opt, "critic": self.critic_opt}
 
     @torch.no_grad()
     def td_target(self, batch: Batch, hand: bool | None = None) -> Tensor:
@@ -392,20 +392,8 @@ class Learner:
             else:
                 mu, pre = self.actor.act_and_pre(batch.obs)
             q_pi = self._actor_values(batch, mu)
-        # Eq. 24: ascend Q_j along a_{u_j} = mu_j(o_j); the regularizer keeps tanh (or the
-        # pointer's softmax) unsaturated.
-        w = q_pi.shape[-1]
-        if cfg.bc_alpha is not None:
-            # TD3+BC (Fujimoto & Gu 2021): lambda Q - (mu(o) - a)^2 with lambda = alpha / mean|Q|
-            # per agent, so the pull toward the buffer's actions keeps its weight at any Q scale.
-            lam = cfg.bc_alpha / q_pi.abs().mean(dim=-1).detach().clamp(min=1e-6)
-            bc = (mu - batch.actions).pow(2).sum(dim=-1).mean(dim=-1)  # (M,)
-            neg_q = -(lam * q_pi.mean(dim=-1) - bc).sum()
-        else:  # -sum_j mean_n q_j as one sum: every agent has the same W rows
-            neg_q = q_pi.sum() * (-1.0 / w)
-        # reg sum_j mean over (n, i) of pre^2, likewise
-        reg = cfg.action_reg / (pre.shape[1] * pre.shape[2])
-        loss = neg_q + pre.pow(2).sum() * reg
+        # Eq. 24: ascend Q_j along a_{u_j} = mu_j(o_j)
+        loss = backprop.actor_loss(q_pi, mu, pre, batch.actions, cfg.action_reg, cfg.bc_alpha)[0]
         kl = None
         if cfg.prior_kl > 0:
             assert logits is not None
@@ -470,7 +458,7 @@ class Learner:
         """Eq. (15): theta' <- tau theta + (1 - tau) theta' for every critic and, unless
         ``actors`` is false, every actor. ``flats``: :meth:`_flat_nets` of this update."""
         if flats is None:
-            flats = self.__dict__.get("_flats", {})
+            flats = self._flats
             if flats and not all(f.intact() for f in flats.values()):
                 flats = {}
         pairs = [("critic_target", "critic"), *([("actor_target", "actor")] if actors else [])]
@@ -497,11 +485,15 @@ class Learner:
 
     # ------------------------------------------------------------------ state
     def state_dict(self) -> dict[str, Any]:
+        """Everything a resume needs, every tensor contiguous: the flat buffers' views are
+        copied out (:func:`mcec.algos.flat.contiguous`), the rest are the live tensors."""
+        plain = flat_mod.contiguous
         return {
-            "actor": self.actor.state_dict(), "critic": self.critic.state_dict(),
-            "actor_target": self.actor_target.state_dict(),
-            "critic_target": self.critic_target.state_dict(),
-            "actor_opt": self.actor_opt.state_dict(), "critic_opt": self.critic_opt.state_dict(),
+            "actor": plain(self.actor.state_dict()), "critic": plain(self.critic.state_dict()),
+            "actor_target": plain(self.actor_target.state_dict()),
+            "critic_target": plain(self.critic_target.state_dict()),
+            "actor_opt": plain(self.actor_opt.state_dict()),
+            "critic_opt": plain(self.critic_opt.state_dict()),
             "num_updates": self.num_updates, "generator": self.gen.get_state(),
             **({} if self.actor_ref is None else {"actor_ref": self.actor_ref.state_dict()}),
         }
@@ -519,7 +511,11 @@ class Learner:
             names += ("actor_ref",)
         for name in names:
             load_weights(getattr(self, name), d[name], source, name.replace("_", " "))
-        self.actor_opt.load_state_dict(d["actor_opt"])
-        self.critic_opt.load_state_dict(d["critic_opt"])
+        for opt, key in ((self.actor_opt, "actor_opt"), (self.critic_opt, "critic_opt")):
+            opt.load_state_dict(d[key])
+            for st in opt.state.values():  # the fused kernel reads each tensor as contiguous
+                for k, v in st.items():
+                    if isinstance(v, Tensor) and not v.is_contiguous():
+                        st[k] = v.contiguous()
         self.num_updates = int(d["num_updates"])
         self.gen.set_state(d["generator"])
