@@ -80,6 +80,10 @@ _PLANS: weakref.WeakKeyDictionary[StackedMLP, _Plan] = weakref.WeakKeyDictionary
 
 
 def _plan(net: StackedMLP) -> _Plan:
+    """The network's plan, made on first use and kept while the network lives. It holds the
+    Parameter objects, so values and ``.data`` may change, but a parameter replaced by another
+    object (``load_state_dict(assign=True)``, attribute assignment) is not seen: nothing in
+    mcec does that."""
     plan = _PLANS.get(net)
     if plan is None:
         if net.activation not in BACKWARD:
