@@ -250,6 +250,7 @@ def test_a_hand_checkpoint_resumes_into_the_autograd_update() -> None:
         return []
 
     assert all(t.is_contiguous() for t in tensors(state))
+    assert state["critic"]._metadata == a.critic.state_dict()._metadata  # module versions kept
     resumed, plain = _learner(hand_backward=False), _learner(hand_backward=False)
     resumed.load_state_dict(state)
     plain.load_state_dict(copy.deepcopy(state))

@@ -195,7 +195,10 @@ def contiguous(state: object) -> object:
     if isinstance(state, Tensor):
         return state.contiguous()
     if isinstance(state, dict):
-        return type(state)((k, contiguous(v)) for k, v in state.items())
+        out = type(state)((k, contiguous(v)) for k, v in state.items())
+        if hasattr(state, "_metadata"):  # a module state dict's versions, for load_state_dict
+            out._metadata = state._metadata  # type: ignore[attr-defined]
+        return out
     if isinstance(state, list):
         return [contiguous(v) for v in state]
     return state

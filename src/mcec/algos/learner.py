@@ -297,7 +297,7 @@ class Learner:
         if self.num_updates <= cfg.critic_warmup_updates:
             self.soft_update(actors=False, flats=flats)
         elif self.num_updates % cfg.actor_delay == 0:
-            out["actor_loss"] = self._actor_step(batch, out, inputs, flats)
+            out["actor_loss"] = self._actor_step(batch, out, inputs, flats, hand)
             self.soft_update(flats=flats)
         return out
 
@@ -363,12 +363,13 @@ class Learner:
 
     def _actor_step(self, batch: Batch, stats: dict[str, Tensor] | None = None,
                     inputs: tuple[Tensor, Tensor] | None = None,
-                    flats: dict[str, FlatNet] | None = None) -> Tensor:
+                    flats: dict[str, FlatNet] | None = None,
+                    hand: bool | None = None) -> Tensor:
         """One step of every actor (eq. 24); ``inputs``: :meth:`critic_input` of ``batch``,
-        ``flats``: :meth:`_flat_nets`, when the caller (:meth:`update`) has them. Returns the
-        loss per agent."""
+        ``flats``: :meth:`_flat_nets`, ``hand``: :meth:`_hand`, when the caller
+        (:meth:`update`) has them. Returns the loss per agent."""
         cfg = self.cfg
-        if flats or self._hand():
+        if self._hand() if hand is None else hand:
             assert isinstance(self.actor, Actor) and isinstance(self.critic, Critic)
             flats = flats or self._flat_nets()
             x, a = inputs or self.critic_input(batch.obs, batch.actions, batch.state)
