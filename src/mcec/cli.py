@@ -11,7 +11,7 @@ import sys
 from mcec import __version__
 from mcec.config import ConfigError
 
-COMMANDS = ("demo", "bench", "evaluate", "train", "sweep", "reproduce", "report")
+COMMANDS = ("demo", "bench", "evaluate", "tune", "train", "sweep", "reproduce", "report")
 
 
 def build_parser() -> argparse.ArgumentParser:

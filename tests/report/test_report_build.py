@@ -20,7 +20,8 @@ from mcec.cli import main
 from mcec.experiments import load_results
 from mcec.report import PAPER_TABLE2
 
-FIGURES = ("fig2", "fig3", "fig4", "fig5", "fig6", "fig6-training")
+FIGURES = ("fig2", "fig3", "fig4", "fig5", "fig6")
+"""fig6-training is left out here: the tiny sweep's 20-slot training episodes have no deaths."""
 CHROMIUM = os.environ.get("MCEC_CHROMIUM", "/usr/bin/chromium")
 
 
@@ -72,6 +73,8 @@ def test_every_figure_and_table_is_written(report: Path) -> None:
     for key in FIGURES:
         assert f"]({key}.png)" in md
     assert "800 J capacitor" in md and "Table 2" in md
+    assert not (report / "fig6-training.png").exists()
+    assert "Smoke scale: the learned methods are essentially untrained" in md
 
 
 def test_table2_is_ours_beside_the_papers(report: Path, sweep_root: Path) -> None:

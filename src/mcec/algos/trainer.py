@@ -105,6 +105,10 @@ class Trainer:
                  _resume_episode: int | None = None) -> None:
         self.cfg, self.make_env, self.run_dir = cfg, make_env, Path(run_dir)
         self.env_cfg, self.progress = env_cfg, progress
+        if env_cfg is not None:
+            from mcec.evaluation.seeds import check_train_layout
+
+            check_train_layout(env_cfg.scenario.layout, env_cfg.scenario.layout_seed)
         configure_threads(cfg.torch_threads)
         self.env = make_env(cfg.num_envs)
         self.spec = AgentSpec.of(self.env)

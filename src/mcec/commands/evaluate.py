@@ -9,7 +9,6 @@ that has KEY), ``controller.NAME.KEY=VALUE`` of controller NAME only.
 from __future__ import annotations
 
 import argparse
-import inspect
 import sys
 from pathlib import Path
 from typing import Any
@@ -30,6 +29,14 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     add_env_args(p)
     p.add_argument("--seeds", type=int, default=10,
                    help="number of evaluation seeds 1_000_000, 1_000_001, ... (default 10)")
+    p.add_argument("--layouts", type=int, default=0,
+                   help="play every seed on this many held-out node maps (layout seeds "
+                        "1_000_000, ...) instead of the config's own map (default 0: the "
+                        "config's map)")
+    p.add_argument("--tuned", type=Path, default=None, metavar="FILE",
+                   help="a tuning file of mcec tune: also play NAME-tuned, with the parameters "
+                        "it chose, for each of its controllers in this run (with --policy: "
+                        "all of them, on the same episodes)")
     p.add_argument("--episodes", type=int, default=1,
                    help="consecutive episodes per seed (default 1)")
     p.add_argument("--timeseries-episodes", type=int, default=1,
@@ -47,21 +54,9 @@ def split_overrides(items: dict[str, Any]) -> tuple[dict[str, Any], dict[str, An
     return env, ctl
 
 
-def accepted_keys(name: str) -> set[str]:
-    """Parameter names controller ``name`` accepts (its config's fields, or its arguments)."""
-    from mcec.policies import make_policy
-
-    policy = make_policy(name)
-    cfg = getattr(policy, "config", None)
-    if cfg is not None and hasattr(type(cfg), "model_fields"):
-        return set(type(cfg).model_fields)
-    params = inspect.signature(type(policy)).parameters
-    return {k for k, p in params.items() if p.kind in (p.POSITIONAL_OR_KEYWORD, p.KEYWORD_ONLY)}
-
-
 def controller_kwargs(names: list[str], ctl: dict[str, Any]) -> dict[str, dict[str, Any]]:
     """Distribute ``controller.`` overrides over the controllers of the run (see module doc)."""
-    from mcec.policies import registered
+    from mcec.policies import accepted_keys, registered
 
     out: dict[str, dict[str, Any]] = {n: {} for n in names}
     known = set(registered())
@@ -95,20 +90,37 @@ def _load_trained(path: Path, cfg: Any) -> Any:
     return load_policy(path, cfg)
 
 
+def tuned_policies(path: Path, cfg: Any, names: list[str] | None) -> list[tuple[str, Any]]:
+    """(NAME-tuned, policy) for each controller of the tuning file (of ``names`` only, when
+    given); refuses a file tuned on another environment."""
+    from mcec.evaluation.tuning import check_env, load_tuning
+    from mcec.policies import make_policy
+
+    tuning = load_tuning(path)
+    check_env(tuning, cfg, f"--tuned {path}")
+    chosen = [n for n in tuning.controllers if names is None or n in names]
+    if not chosen:
+        raise ConfigError(f"--tuned {path}: tunes {sorted(tuning.controllers)}, none of "
+                          f"{names}")
+    return [(tuning.method(n), make_policy(n, **tuning.controllers[n])) for n in chosen]
+
+
 def run(args: argparse.Namespace) -> int:
     from rich.console import Console
 
     from mcec.config import load_env_config
-    from mcec.evaluation import eval_seeds, evaluate, write_run
+    from mcec.evaluation import eval_seeds, evaluate_layouts, heldout_layouts, write_run
     from mcec.evaluation.report import tables
     from mcec.policies import make_policy
     from mcec.policies.heuristics import BASELINES
 
-    if args.seeds < 1 or args.episodes < 1 or args.timeseries_episodes < 0:
-        raise ConfigError("--seeds and --episodes must be >= 1, --timeseries-episodes >= 0")
+    if args.seeds < 1 or args.episodes < 1 or args.timeseries_episodes < 0 or args.layouts < 0:
+        raise ConfigError("--seeds and --episodes must be >= 1, --timeseries-episodes and "
+                          "--layouts >= 0")
     env_over, ctl = split_overrides(overrides(args))
     cfg = load_env_config(args.preset, env_over)
     seeds = eval_seeds(args.seeds)
+    layouts = heldout_layouts(args.layouts)
     if args.policy is not None:
         if ctl:
             raise ConfigError(f"{PREFIX}* overrides apply to --controller, not --policy")
@@ -126,19 +138,29 @@ def run(args: argparse.Namespace) -> int:
         except TypeError as exc:  # a controller without a config model got an unknown argument
             raise ConfigError(f"{PREFIX}*: {exc}") from None
         label = args.controller
+    named = [(str(pol.name), pol) for pol in policies]
+    if args.tuned is not None:
+        wanted = None if args.policy is not None or args.controller == "all" else names
+        named += tuned_policies(args.tuned, cfg, wanted)
     results = []
-    for i, pol in enumerate(policies):
-        desc = f"[{i + 1}/{len(policies)}] {pol.name}"
-        results.append(evaluate(pol, cfg, seeds, args.episodes, args.timeseries_episodes,
-                                progress=not args.no_progress, desc=desc))
+    for i, (name, pol) in enumerate(named):
+        desc = f"[{i + 1}/{len(named)}] {name}"
+        res = evaluate_layouts(pol, cfg, seeds, layouts, args.episodes,
+                               args.timeseries_episodes, include_fixed=not layouts,
+                               progress=not args.no_progress, desc=desc)
+        res.controller = name
+        res.episodes["controller"] = name
+        res.timeseries["controller"] = name
+        results.append(res)
     out = args.out or Path("runs") / "evaluate" / label
     summary = write_run(out, results, cfg, seeds, args.episodes, settings={
         "preset": str(args.preset), "overrides": env_over, "controller_overrides": ctl,
-        "timeseries_episodes": args.timeseries_episodes})
+        "timeseries_episodes": args.timeseries_episodes}, layouts=layouts)
     console = Console()
     if not console.is_terminal:  # a file or pipe: do not wrap the table at 80 columns
         console = Console(width=200)
-    title = f"{label} on {args.preset}, {args.seeds} seeds x {args.episodes} episodes"
+    where = f"{args.layouts} held-out layouts x " if layouts else ""
+    title = f"{label} on {args.preset}, {where}{args.seeds} seeds x {args.episodes} episodes"
     for t in tables(summary, title):
         console.print(t)
     for r in results:

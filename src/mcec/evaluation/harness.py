@@ -4,6 +4,11 @@
 environment b seeded with ``seeds[b]``; each runs ``episodes`` consecutive episodes drawn from its
 own generator (the vector env's same-step autoreset), so the result depends only on the seed list,
 not on the batch it runs in. The policy is reset for an environment whenever its episode ends.
+
+``evaluate_layouts(policy, cfg, seeds, layouts, ...)`` does the same on each of several node maps
+(``scenario.layout_seed``, :mod:`mcec.evaluation.seeds`) and tags every episode with its
+``layout`` and ``layout_set``: ``fixed`` for the configuration's own map (the one a fixed-layout
+method trains on), ``heldout`` for a test map.
 """
 
 from __future__ import annotations
@@ -18,6 +23,7 @@ import pandas as pd
 
 from mcec.config import EnvConfig
 from mcec.envs.vector import BSSNVecEnv
+from mcec.evaluation.seeds import LAYOUT_TEST_BASE, is_test_layout
 from mcec.policies.base import Policy
 from mcec.sim.core import EPISODE_METRICS, SLOT_METRICS
 
@@ -26,12 +32,17 @@ TIMESERIES_COLUMNS = ("reward", *SLOT_METRICS)
 ``reward`` is the team's reward of the slot, averaged over UAVs (eq. 14)."""
 
 
+LAYOUT_SETS = ("fixed", "heldout")
+"""Values of the ``layout_set`` column: the configuration's own node map, or a held-out one."""
+
+
 @dataclass
 class EvalResult:
     """What one controller did on one seed list.
 
-    ``episodes``: one row per episode: controller, seed, episode (0-based within its seed) and
-    every key of :data:`mcec.sim.core.EPISODE_METRICS`.
+    ``episodes``: one row per episode: controller, seed, episode (0-based within its seed),
+    layout (the node map's ``scenario.layout_seed``; -1 for maps drawn per episode), layout_set
+    (:data:`LAYOUT_SETS`) and every key of :data:`mcec.sim.core.EPISODE_METRICS`.
     ``timeseries``: one row per slot of the first ``timeseries_episodes`` episodes of each seed:
     controller, seed, episode, slot (1..T), and :data:`TIMESERIES_COLUMNS`.
     Timings are wall-clock seconds: the whole run, the controller's decisions (``act`` and
@@ -97,6 +108,8 @@ def evaluate(
     seed_arr = np.asarray(seeds, dtype=np.int64)
     ep_rows: list[dict[str, Any]] = []
     ts_parts: list[dict[str, np.ndarray]] = []
+    layout = cfg.scenario.layout_seed if cfg.scenario.layout == "fixed" else -1
+    layout_set = "heldout" if is_test_layout(layout) else "fixed"
     bar = tqdm(total=episodes * cfg.scenario.episode_steps, desc=desc or name, unit="slot",
                disable=not progress, leave=False)
     while (count < episodes).any():
@@ -116,7 +129,8 @@ def evaluate(
         if done.any():
             for i in np.flatnonzero(done & (count < episodes)):
                 row: dict[str, Any] = {"controller": name, "seed": seeds[i],
-                                       "episode": int(count[i])}
+                                       "episode": int(count[i]), "layout": layout,
+                                       "layout_set": layout_set}
                 row.update({k: float(info["episode"][k][i]) for k in EPISODE_METRICS})
                 ep_rows.append(row)
             count += done
@@ -150,3 +164,54 @@ def _timeseries_frame(name: str, parts: list[dict[str, np.ndarray]]) -> pd.DataF
 
 def _delta(before: Mapping[str, float], after: Mapping[str, float]) -> dict[str, float]:
     return {k: float(v) - float(before.get(k, 0.0)) for k, v in after.items()}
+
+
+def evaluate_layouts(
+    policy: Policy,
+    cfg: EnvConfig,
+    seeds: Sequence[int],
+    layouts: Sequence[int],
+    episodes: int = 1,
+    timeseries_episodes: int = 1,
+    include_fixed: bool = True,
+    progress: bool = False,
+    desc: str | None = None,
+) -> EvalResult:
+    """:func:`evaluate` on the configuration's own map (when ``include_fixed``) and on each
+    held-out map of ``layouts`` (layout seeds), every map with the same ``seeds``.
+
+    The episodes of all maps are concatenated, tagged by ``layout`` and ``layout_set``. Slot by
+    slot records (``timeseries``) come from the first map played only, so that Figs. 4-6 keep
+    their size. Timings add up.
+    """
+    from mcec.config import load_env_config
+
+    layouts = [int(x) for x in layouts]
+    if not include_fixed and not layouts:
+        raise ValueError("nothing to evaluate: no held-out layouts and include_fixed=False")
+    bad = [x for x in layouts if not is_test_layout(x)]
+    if bad:
+        raise ValueError(f"layouts {bad} are training layouts; held-out ones start at "
+                         f"{LAYOUT_TEST_BASE} (mcec.evaluation.seeds.heldout_layouts)")
+    plays = [cfg] if include_fixed else []
+    for lay in layouts:
+        plays.append(load_env_config(cfg, {"scenario.layout": "fixed",
+                                           "scenario.layout_seed": lay}))
+    parts: list[EvalResult] = []
+    for k, c in enumerate(plays):
+        label = f"{desc or getattr(policy, 'name', 'policy')} layout {k + 1}/{len(plays)}"
+        r = evaluate(policy, c, seeds, episodes, timeseries_episodes if k == 0 else 0,
+                     progress=progress, desc=label)
+        parts.append(r)
+    first = parts[0]
+    timings: dict[str, float] = {}
+    for r in parts:
+        for key, v in r.policy_timings.items():
+            timings[key] = timings.get(key, 0.0) + v
+    return EvalResult(
+        controller=first.controller, params=first.params,
+        episodes=pd.concat([r.episodes for r in parts], ignore_index=True),
+        timeseries=first.timeseries,
+        wall_s=sum(r.wall_s for r in parts), decide_s=sum(r.decide_s for r in parts),
+        step_s=sum(r.step_s for r in parts), policy_timings=timings, backend=first.backend,
+    )

@@ -2,10 +2,14 @@
 
     config.yaml      resolved environment config (``env:``, loadable as a preset) and the run's
                      settings (``evaluation:``: controllers and their parameters, episodes, ...)
-    seeds.json       the seed list, the seed base and the episodes per seed
-    episodes.csv     one row per episode (controller, seed, episode, every episode metric)
+    seeds.json       the seed list, the seed base, the episodes per seed, the held-out layouts
+    episodes.csv     one row per episode (controller, seed, episode, layout, layout_set, every
+                     episode metric)
     timeseries.csv   one row per slot of the first episodes of each seed (Figs. 4-6)
-    summary.csv      per controller and metric: n, mean, std, ci95_low, ci95_high
+    summary.csv      per controller and metric: n, mean, std, ci95_low, ci95_high, over the
+                     held-out layouts' episodes where there are any, else over all episodes
+    summary-fixed.csv  the same over the configuration's own layout, when held-out layouts were
+                     played as well (the fixed-layout result beside the held-out one)
     timings.json     wall-clock seconds per controller (total, decisions, simulator, breakdown)
 """
 
@@ -23,27 +27,51 @@ from mcec import __version__
 from mcec.config import EnvConfig
 from mcec.evaluation.harness import EvalResult
 from mcec.evaluation.report import REPORT_METRICS
-from mcec.evaluation.seeds import EVAL_SEED_BASE
+from mcec.evaluation.seeds import EVAL_SEED_BASE, LAYOUT_TEST_BASE
 from mcec.evaluation.stats import summary_table
 from mcec.sim.core import EPISODE_METRICS
 
 
-def summarize_results(results: Sequence[EvalResult]) -> pd.DataFrame:
-    """The summary table (every episode metric) of several controllers' results."""
-    episodes = pd.concat([r.episodes for r in results], ignore_index=True)
+def primary_episodes(episodes: pd.DataFrame) -> pd.DataFrame:
+    """The episodes a result is reported on: those of held-out layouts where there are any
+    (``layout_set == 'heldout'``), else all of them (a fixed-layout evaluation)."""
+    if "layout_set" in episodes and (episodes["layout_set"] == "heldout").any():
+        return episodes[episodes["layout_set"] == "heldout"]
+    return episodes
+
+
+def fixed_episodes(episodes: pd.DataFrame) -> pd.DataFrame | None:
+    """The episodes on the configuration's own layout when held-out ones exist too, else None."""
+    if "layout_set" not in episodes:
+        return None
+    sets = set(episodes["layout_set"])
+    if sets == {"fixed", "heldout"}:
+        return episodes[episodes["layout_set"] == "fixed"]
+    return None
+
+
+def _keys() -> list[str]:
     keys = [m.key for m in REPORT_METRICS]
-    keys += [k for k in EPISODE_METRICS if k not in keys]
-    return summary_table(episodes, keys)
+    return keys + [k for k in EPISODE_METRICS if k not in keys]
+
+
+def summarize_results(results: Sequence[EvalResult]) -> pd.DataFrame:
+    """The summary table (every episode metric) of several controllers' results, over their
+    :func:`primary_episodes`."""
+    episodes = pd.concat([r.episodes for r in results], ignore_index=True)
+    return summary_table(primary_episodes(episodes), _keys())
 
 
 def write_run(out: Path, results: Sequence[EvalResult], cfg: EnvConfig, seeds: Sequence[int],
-              episodes: int, settings: Mapping[str, Any] | None = None) -> pd.DataFrame:
+              episodes: int, settings: Mapping[str, Any] | None = None,
+              layouts: Sequence[int] = ()) -> pd.DataFrame:
     """Write the run folder ``out`` (created if missing; files overwritten); return the summary."""
     out.mkdir(parents=True, exist_ok=True)
     evaluation = {
         "controllers": {r.controller: r.params for r in results},
         "episodes_per_seed": episodes,
         "num_seeds": len(seeds),
+        "heldout_layouts": [int(x) for x in layouts],
         "simulator_backend": sorted({r.backend for r in results}),
         **dict(settings or {}),
     }
@@ -52,9 +80,13 @@ def write_run(out: Path, results: Sequence[EvalResult], cfg: EnvConfig, seeds: S
     (out / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
     (out / "seeds.json").write_text(json.dumps(
         {"eval_seed_base": EVAL_SEED_BASE, "seeds": [int(s) for s in seeds],
-         "episodes_per_seed": episodes}, indent=2) + "\n")
-    pd.concat([r.episodes for r in results], ignore_index=True).to_csv(
-        out / "episodes.csv", index=False)
+         "episodes_per_seed": episodes, "layout_test_base": LAYOUT_TEST_BASE,
+         "heldout_layouts": [int(x) for x in layouts]}, indent=2) + "\n")
+    all_episodes = pd.concat([r.episodes for r in results], ignore_index=True)
+    all_episodes.to_csv(out / "episodes.csv", index=False)
+    fixed = fixed_episodes(all_episodes)
+    if fixed is not None:
+        summary_table(fixed, _keys()).to_csv(out / "summary-fixed.csv", index=False)
     pd.concat([r.timeseries for r in results], ignore_index=True).to_csv(
         out / "timeseries.csv", index=False)
     summary = summarize_results(results)

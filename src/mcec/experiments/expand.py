@@ -8,13 +8,14 @@ not a failed run an hour later.
 from __future__ import annotations
 
 import itertools
-from collections.abc import Mapping
+from collections.abc import Collection, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from mcec.config import ConfigError, EnvConfig, apply_overrides, build, flatten, load_env_config
 from mcec.experiments.bases import load_sweep_data
+from mcec.experiments.names import check_name
 from mcec.experiments.spec import (
     TRAIN_MAPPING_FIELDS,
     EvalSpec,
@@ -22,6 +23,9 @@ from mcec.experiments.spec import (
     SweepSpec,
     learned_methods,
 )
+
+if TYPE_CHECKING:
+    from mcec.evaluation.tuning import Tuning
 
 TRAIN_PREFIX = "train."
 CONTROLLER_PREFIX = "controller."
@@ -63,8 +67,48 @@ def _heuristic_names() -> set[str]:
     return set(registered())
 
 
-def check_methods(spec: SweepSpec) -> None:
-    algos, heuristics = set(learned_methods()), _heuristic_names()
+def load_tunings(spec: SweepSpec, base_dir: Path | None) -> list[Tuning]:
+    """The sweep's ``tuned:`` files, in order (paths relative to the sweep file's folder)."""
+    from mcec.evaluation.tuning import load_tuning
+
+    out = []
+    for name in spec.tuned:
+        p = Path(name)
+        if not p.is_absolute() and base_dir is not None and (base_dir / p).is_file():
+            p = base_dir / p
+        try:
+            out.append(load_tuning(p))
+        except ConfigError as exc:
+            raise ConfigError(f"tuned: {exc}") from None
+    return out
+
+
+def tuned_methods(tunings: list[Tuning]) -> set[str]:
+    from mcec.experiments.names import TUNED_SUFFIX
+
+    return {f"{name}{TUNED_SUFFIX}" for t in tunings for name in t.controllers}
+
+
+def tuned_params(tunings: list[Tuning], method: str, env_cfg: EnvConfig) -> dict[str, Any]:
+    """The parameters of ``NAME-tuned`` from the first file that tuned NAME on this env."""
+    from mcec.evaluation.tuning import env_differences
+    from mcec.experiments.names import heuristic_base
+
+    name = heuristic_base(method)
+    differ = []
+    for t in tunings:
+        if name not in t.controllers:
+            continue
+        diff = env_differences(t, env_cfg)
+        if not diff:
+            return dict(t.controllers[name])
+        differ.append(", ".join(diff[:3]))
+    raise ConfigError(f"{method}: no file of tuned: was tuned on this environment (they "
+                      f"differ in {'; '.join(differ)}); run mcec tune on it")
+
+
+def check_methods(spec: SweepSpec, tuned: Collection[str] = ()) -> None:
+    algos, heuristics = set(learned_methods()), _heuristic_names() | set(tuned)
     for name, variant in spec.learned.items():
         if name in heuristics:
             raise ConfigError(f"learned.{name}: the name of a heuristic; choose another")
@@ -138,6 +182,8 @@ def _learned_runs(spec: SweepSpec, method: str, env_cfg: EnvConfig,
                               "same environment: put them in env: (or train_env: for training)")
         eval_env = load_env_config(env_cfg, train_cfg.env_overrides)
         train_env = load_env_config(eval_env, flatten(spec.train_env))
+        check_name(method, train_cfg.model_dump(mode="json"), train_env.model_dump(mode="json"),
+                   eval_env.model_dump(mode="json"), f"learned.{method}")
         runs.append(RunSpec(
             method=method, seed=seed, env=eval_env.model_dump(mode="json"),
             train=train_cfg.model_dump(mode="json"),
@@ -146,15 +192,20 @@ def _learned_runs(spec: SweepSpec, method: str, env_cfg: EnvConfig,
 
 
 def _heuristic_run(spec: SweepSpec, method: str, env_cfg: EnvConfig,
-                   ctl_point: Mapping[str, Any], eval_spec: EvalSpec) -> RunSpec:
+                   ctl_point: Mapping[str, Any], eval_spec: EvalSpec,
+                   tunings: list[Tuning]) -> RunSpec:
+    """A heuristic's run; ``NAME-tuned`` plays NAME with the parameters of its tuning file."""
     from mcec.evaluation.harness import policy_params
+    from mcec.experiments.names import heuristic_base
     from mcec.policies import make_policy
 
-    params = dict(spec.controllers.get(method, {}))
+    base = heuristic_base(method)
+    params = (tuned_params(tunings, method, env_cfg) if base != method
+              else dict(spec.controllers.get(method, {})))
     prefix = f"{method}."
     params.update({k[len(prefix):]: v for k, v in ctl_point.items() if k.startswith(prefix)})
     try:
-        policy = make_policy(method, **params)
+        policy = make_policy(base, **params)
     except ConfigError:
         raise
     except (TypeError, ValueError) as exc:
@@ -167,7 +218,8 @@ def _heuristic_run(spec: SweepSpec, method: str, env_cfg: EnvConfig,
 def expand(spec: SweepSpec, base_dir: Path | None = None) -> list[SweepRun]:
     """Every run of the sweep, each once (in the order grid point, method, seed), with the grid
     points it stands for."""
-    check_methods(spec)
+    tunings = load_tunings(spec, base_dir)
+    check_methods(spec, tuned_methods(tunings))
     learned = set(learned_methods()) | set(spec.learned)
     preset = resolve_preset_path(spec.preset, base_dir)
     common_env = flatten(spec.env)
@@ -184,7 +236,8 @@ def expand(spec: SweepSpec, base_dir: Path | None = None) -> list[SweepRun]:
         for method in spec.methods:
             try:
                 runs = (_learned_runs(spec, method, env_cfg, train_point) if method in learned
-                        else [_heuristic_run(spec, method, env_cfg, ctl_point, spec.eval)])
+                        else [_heuristic_run(spec, method, env_cfg, ctl_point, spec.eval,
+                                             tunings)])
             except ConfigError as exc:
                 raise ConfigError(f"{where}, method {method}: {exc}") from None
             for run in runs:

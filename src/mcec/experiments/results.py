@@ -5,11 +5,14 @@ files alone.
 several grid points or sweeps appears once for each; a run folder outside any sweep manifest
 appears once with ``sweep`` empty). Columns:
 
-    sweep, run_id, path, status (done / failed / incomplete), method, kind (learned /
+    sweep, run_id, path, status (done / failed / incomplete), method, label (the name that
+    says what was run, :mod:`mcec.experiments.names`), kind (learned /
     heuristic), seed (training seed; empty for heuristics), one column per grid key of the
     sweep (its value at the point), wall_s, train_s, eval_s, n_episodes, error (first line),
     and for every episode metric M of mcec.sim.core.EPISODE_METRICS the mean over the run's
-    held-out episodes as ``M`` and their sample std as ``M_std``.
+    held-out episodes as ``M`` and their sample std as ``M_std`` (held-out layouts where the
+    run played them, ``layouts`` says which; ``M_fixed``: the mean on the configuration's own
+    layout beside them).
 """
 
 from __future__ import annotations
@@ -55,13 +58,22 @@ def load_manifests(folder: str | Path) -> list[dict[str, Any]]:
     return out
 
 
+def _label(spec: dict[str, Any]) -> str:
+    from mcec.experiments.names import run_label
+
+    try:
+        return run_label(spec)
+    except Exception:  # a run.yaml of another version: its method key is still a name
+        return str(spec.get("method"))
+
+
 def read_run(run_dir: Path) -> dict[str, Any]:
     """One run folder's row of the index (without sweep and grid columns)."""
     spec = yaml.safe_load((run_dir / rf.RUN_YAML).read_text()) or {}
     done = rf.read_done(run_dir)
     row: dict[str, Any] = {
         "run_id": run_dir.name, "path": str(run_dir), "status": rf.run_status(run_dir),
-        "method": spec.get("method"),
+        "method": spec.get("method"), "label": _label(spec),
         "kind": "learned" if spec.get("train") is not None else "heuristic",
         "seed": spec.get("seed"), "wall_s": done.get("wall_s"), "train_s": done.get("train_s"),
         "eval_s": done.get("eval_s"), "error": None,
@@ -72,14 +84,21 @@ def read_run(run_dir: Path) -> dict[str, Any]:
         row["error"] = lines[-1] if lines else "failed"
     episodes = run_dir / rf.EVAL_DIR / "episodes.csv"
     if row["status"] == "done" and episodes.is_file():
+        from mcec.evaluation.runfolder import fixed_episodes, primary_episodes
         from mcec.sim.core import EPISODE_METRICS
 
-        df = pd.read_csv(episodes)
+        all_df = pd.read_csv(episodes)
+        df = primary_episodes(all_df)
+        fixed = fixed_episodes(all_df)
         row["n_episodes"] = len(df)
+        row["layouts"] = "heldout" if fixed is not None or (
+            "layout_set" in df and (df["layout_set"] == "heldout").any()) else "fixed"
         for m in EPISODE_METRICS:
             if m in df:
                 row[m] = float(df[m].mean())
                 row[f"{m}_std"] = float(df[m].std(ddof=1)) if len(df) > 1 else float("nan")
+                if fixed is not None:
+                    row[f"{m}_fixed"] = float(fixed[m].mean())
     return row
 
 

@@ -129,9 +129,10 @@ def _policy(run: RunSpec, run_dir: Path, env_cfg: Any) -> Any:
         from mcec.algos import load_policy
 
         return load_policy(run_dir / rf.TRAIN_DIR, env_cfg)
+    from mcec.experiments.names import heuristic_base
     from mcec.policies import make_policy
 
-    return make_policy(run.method, **(run.controller or {}))
+    return make_policy(heuristic_base(run.method), **(run.controller or {}))
 
 
 def execute_run(run: RunSpec, run_dir: str | Path) -> RunOutcome:
@@ -144,7 +145,7 @@ def execute_run(run: RunSpec, run_dir: str | Path) -> RunOutcome:
         import mcec.sim.core  # noqa: F401  (loads Numba, if installed, before it is configured)
         from mcec.algos.threads import configure_threads
         from mcec.config import EnvConfig
-        from mcec.evaluation import eval_seeds, evaluate, write_run
+        from mcec.evaluation import eval_seeds, evaluate_layouts, heldout_layouts, write_run
         from mcec.experiments.trajectory import record_trajectory, save_trajectory
 
         threads = int(run.train["torch_threads"]) if run.train else 1
@@ -158,14 +159,15 @@ def execute_run(run: RunSpec, run_dir: str | Path) -> RunOutcome:
         env_cfg = EnvConfig.model_validate(run.env)
         seeds = eval_seeds(run.eval.seeds)
         t1 = time.perf_counter()
-        res = evaluate(_policy(run, path, env_cfg), env_cfg, seeds, run.eval.episodes,
-                       run.eval.timeseries_episodes)
+        layouts = heldout_layouts(run.eval.layouts)
+        res = evaluate_layouts(_policy(run, path, env_cfg), env_cfg, seeds, layouts,
+                               run.eval.episodes, run.eval.timeseries_episodes)
         res.controller = run.method
         res.episodes["controller"] = run.method
         res.timeseries["controller"] = run.method
         summary = write_run(path / rf.EVAL_DIR, [res], env_cfg, seeds, run.eval.episodes,
                             settings={"run_id": run.run_id, "method": run.method,
-                                      "seed": run.seed})
+                                      "seed": run.seed}, layouts=layouts)
         eval_s = time.perf_counter() - t1
         if run.eval.trajectory:
             traj = record_trajectory(_policy(run, path, env_cfg), env_cfg, seeds[0])
@@ -217,9 +219,41 @@ def schedule(runs: Sequence[RunSpec]) -> list[RunSpec]:
     return [r for _, r in sorted(zip(keys, runs, strict=True), key=lambda p: p[0])]
 
 
-def write_manifest(spec: SweepSpec, runs: Sequence[SweepRun], out: Path) -> Path:
-    """``out/sweeps/NAME.yaml``: the spec and, per run, the grid points it stands for."""
-    manifest = {"name": spec.name, "grid": list(spec.grid),
+def extensions(spec: SweepSpec, out: Path) -> list[dict[str, Any]]:
+    """The sweep's ``history``: every time its training seeds, evaluation seeds or held-out
+    layouts changed while some of its runs were done already (seeds added after a look at
+    results, which the report must say), kept from the manifest before this one."""
+    path = out / rf.SWEEPS_DIR / f"{spec.name}.yaml"
+    if not path.is_file():
+        return []
+    before = yaml.safe_load(path.read_text()) or {}
+    history = list(before.get("history") or [])
+    old = before.get("spec") or {}
+    done = [r["run_id"] for r in before.get("runs", [])
+            if rf.is_done(out / rf.RUNS_DIR / str(r["run_id"]))]
+    if not done:
+        return history
+    entry: dict[str, Any] = {}
+    old_seeds, new_seeds = list(old.get("seeds") or []), list(spec.seeds)
+    if old_seeds != new_seeds:
+        entry["training_seeds_added"] = [s for s in new_seeds if s not in old_seeds]
+        entry["training_seeds_removed"] = [s for s in old_seeds if s not in new_seeds]
+    old_eval = old.get("eval") or {}
+    for key in ("seeds", "layouts", "episodes"):
+        was, now = old_eval.get(key, 0 if key == "layouts" else None), getattr(spec.eval, key)
+        if was is not None and was != now:
+            entry[f"eval_{key}"] = [was, now]
+    if entry:
+        history.append({"when": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
+                        "runs_done_before": len(done), **entry})
+    return history
+
+
+def write_manifest(spec: SweepSpec, runs: Sequence[SweepRun], out: Path,
+                   history: Sequence[dict[str, Any]] = ()) -> Path:
+    """``out/sweeps/NAME.yaml``: the spec, per run the grid points it stands for, and the
+    :func:`extensions` history."""
+    manifest = {"name": spec.name, "grid": list(spec.grid), "history": list(history),
                 "runs": [{"run_id": r.run.run_id, "method": r.run.method, "seed": r.run.seed,
                           "points": list(r.points)} for r in runs],
                 "spec": spec.model_dump(mode="json")}
@@ -247,7 +281,7 @@ def run_sweep(spec: SweepSpec | str | Path, out: str | Path, backend: Backend | 
         spec, base_dir = load_sweep(spec)
     out = Path(out).resolve()
     runs = expand(spec, base_dir)
-    write_manifest(spec, runs, out)
+    write_manifest(spec, runs, out, extensions(spec, out))
     outcomes: list[RunOutcome] = []
     todo: list[RunSpec] = []
     for r in runs:

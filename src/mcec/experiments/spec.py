@@ -54,6 +54,35 @@ class EvalSpec(_Frozen):
         True, description="Record UAV positions and node energies of the first held-out episode "
         "(Fig. 3 and the animation)."
     )
+    layouts: int = Field(
+        0, ge=0, le=1000, description="Held-out node maps (mcec.evaluation.heldout_layouts) on "
+        "which every method also plays every evaluation seed; 0: only the configuration's own "
+        "map. With layouts, the results are reported on the held-out maps, the own map beside "
+        "them."
+    )
+
+
+class Hypothesis(_Frozen):
+    """What a sweep tests, written before it runs (pre-registration); the report prints it above
+    the results."""
+
+    claim: str = Field(min_length=1, description="The statement the sweep tests.")
+    metric: str = Field(description="The episode metric it is decided on "
+                        "(mcec.sim.core.EPISODE_METRICS).")
+    comparison: str = Field(min_length=1, description="Which methods against which, e.g. "
+                            "'maddpg - njnp-tuned'.")
+    test: str = Field(min_length=1, description="The test and its unit, e.g. 'paired "
+                      "t-interval over training seeds on the shared held-out episodes'.")
+    alpha: float = Field(0.05, gt=0, lt=1, description="Significance level.")
+
+    @field_validator("metric")
+    @classmethod
+    def _metric(cls, v: str) -> str:
+        from mcec.sim.core import EPISODE_METRICS
+
+        if v not in EPISODE_METRICS:
+            raise ValueError(f"unknown episode metric {v!r}; one of {sorted(EPISODE_METRICS)}")
+        return v
 
 
 class SweepSpec(_Frozen):
@@ -79,6 +108,12 @@ class SweepSpec(_Frozen):
         "TrainConfig fields applied on top of train (nested or dotted), with algo (maddpg, "
         "iddpg, matd3) unless the name is an algorithm; e.g. an untrained baseline "
         "{algo: matd3, episodes: 0}.")
+    tuned: tuple[str, ...] = Field(
+        (), description="Tuning files of mcec tune (paths relative to the sweep file): methods "
+        "NAME-tuned play NAME with the parameters a file chose, from the first file tuned on "
+        "the run's environment.")
+    hypothesis: Hypothesis | None = Field(
+        None, description="What the sweep tests, written before it runs; printed by the report.")
     eval: EvalSpec = EvalSpec()
     methods: tuple[str, ...] = Field(min_length=1)
     seeds: tuple[int, ...] = Field((0,), min_length=1, description="Training seeds of the "
@@ -94,6 +129,11 @@ class SweepSpec(_Frozen):
         if len(set(v)) != len(v):
             raise ValueError(f"repeated entries in {list(v)}")
         return v
+
+    @field_validator("tuned", mode="before")
+    @classmethod
+    def _tuned(cls, v: Any) -> Any:
+        return (v,) if isinstance(v, str) else v
 
     @field_validator("seeds")
     @classmethod
@@ -131,6 +171,7 @@ IDENTITY_NEUTRAL: tuple[tuple[tuple[str, ...], Any], ...] = (
     (("train", "n_step"), 1),
     (("train", "features", "energy_estimate"), False),
     (("train", "network", "set_actor"), "shared"),
+    (("eval", "layouts"), 0),
 )
 """(path in a run's dump, value): fields added after run folders existed, at the value that
 reproduces the runs made before the field. While a field has that value it is left out of the

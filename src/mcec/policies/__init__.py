@@ -1,5 +1,5 @@
 """Controllers: one protocol for learned policies and heuristics, found by name."""
 
-from mcec.policies.base import Policy, make_policy, register, registered
+from mcec.policies.base import Policy, accepted_keys, make_policy, register, registered
 
-__all__ = ["Policy", "make_policy", "register", "registered"]
+__all__ = ["Policy", "accepted_keys", "make_policy", "register", "registered"]

@@ -73,3 +73,15 @@ def make_policy(name: str, **kwargs: object) -> Policy:
 
 def _load_builtin() -> None:
     import mcec.policies.heuristics  # noqa: F401  (registers the built-in controllers)
+
+
+def accepted_keys(name: str) -> set[str]:
+    """Parameter names controller ``name`` accepts (its config's fields, or its arguments)."""
+    import inspect
+
+    policy = make_policy(name)
+    cfg = getattr(policy, "config", None)
+    if cfg is not None and hasattr(type(cfg), "model_fields"):
+        return set(type(cfg).model_fields)
+    params = inspect.signature(type(policy)).parameters
+    return {k for k, p in params.items() if p.kind in (p.POSITIONAL_OR_KEYWORD, p.KEYWORD_ONLY)}

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -20,7 +21,8 @@ import yaml
 from mcec.config import ConfigError, flatten
 from mcec.experiments.results import load_results
 from mcec.report import style
-from mcec.report.data import Group, grid_manifests, paper_groups
+from mcec.report.claims import budget_banner, hypothesis_blocks, methods_table, ordering_sentence
+from mcec.report.data import Group, grid_manifests, labels_of, paper_groups
 from mcec.report.document import Block, Code, Heading, Image, Para, Table, to_markdown
 from mcec.report.figures import (
     FigureFile,
@@ -35,12 +37,15 @@ from mcec.report.scaling import scaling_figure, tradeoff_figure
 from mcec.report.tables import (
     COMPARE_NOTE,
     EXTRA_METRICS,
+    PAIRED_NOTE,
     TABLE2_METRICS,
     UNITS_NOTE,
     comparison_display,
     comparison_frame,
     display,
     num,
+    paired_display,
+    paired_frame,
     stats_frame,
     table2_frame,
     training_frame,
@@ -79,16 +84,22 @@ def _img(f: FigureFile | None) -> list[Block]:
 
 def _group_blocks(group: Group, out: Path, prefix: str, frames: int) -> list[Block]:
     done = group.done
-    methods = style.ordered(done["method"].unique())
     learned = done[done["kind"] == "learned"]
     first = group.run_yaml(str(done["run_id"].iloc[0]))
     ev = first.get("eval", {})
+    banner = budget_banner(group)
+    layouts = (f" on {ev.get('layouts')} held-out node maps (layout seeds 1,000,000 + k, never "
+               "trained or tuned on); the configuration's own map beside them" if group.heldout
+               else " on the configuration's own node map only")
     blocks: list[Block] = [
-        Para(f"Methods: {', '.join(style.label(m) for m in methods)}. Training seeds of the "
-             f"learned methods: {sorted(int(s) for s in learned['seed'].unique()) or 'none'}. "
+        *([banner] if banner else []),
+        *hypothesis_blocks(group.manifest),
+        Para(f"Training seeds of the learned methods: "
+             f"{sorted(int(s) for s in learned['seed'].unique()) or 'none'}. "
              f"Held-out evaluation: {ev.get('seeds')} seeds x {ev.get('episodes')} episode(s) "
              f"of {first['env']['scenario']['episode_steps']} slots of "
-             f"{first['env']['scenario']['slot_s']} s."),
+             f"{first['env']['scenario']['slot_s']} s{layouts}."),
+        methods_table(group),
     ]
     diffs = env_differences(first["env"])
     blocks.append(Para("Environment: the paper preset (Table 1)." if not diffs else
@@ -96,14 +107,30 @@ def _group_blocks(group: Group, out: Path, prefix: str, frames: int) -> list[Blo
     t2 = table2_frame(group)
     if not t2.empty:
         t2.to_csv(out / f"{prefix}table2.csv", index=False)
-        blocks.append(Table("Table 2: quantitative comparison (ours, and the paper's)",
-                            display(t2, TABLE2_METRICS, paper=True),
+        where = "held-out node maps" if group.heldout else "the configuration's node map"
+        blocks.append(Table(f"Table 2: quantitative comparison on {where} (ours, and the "
+                            "paper's)", display(t2, TABLE2_METRICS, True, group.labels),
                             f"{STATS_NOTE} {PAPER_NOTE} {UNITS_NOTE}"))
+    if group.heldout and not group.episodes_fixed.empty:
+        fixed = replace(group, episodes=group.episodes_fixed)
+        tf = table2_frame(fixed)
+        tf.to_csv(out / f"{prefix}table2-fixed.csv", index=False)
+        blocks.append(Table("Table 2 on the configuration's own node map (the one the learned "
+                            "methods trained on), beside the held-out maps above",
+                            display(tf, TABLE2_METRICS, True, group.labels), STATS_NOTE))
+    order = ordering_sentence(group)
+    if order is not None:
+        blocks.append(order)
+    paired = paired_frame(group)
+    if not paired.empty:
+        paired.to_csv(out / f"{prefix}paired.csv", index=False)
+        blocks.append(Table("Learned methods against the best heuristics, paired on the same "
+                            "episodes", paired_display(paired, group.labels), PAIRED_NOTE))
     pairs = comparison_frame(group)
     if not pairs.empty:
         pairs.to_csv(out / f"{prefix}comparisons.csv", index=False)
-        blocks.append(Table("Learned methods compared", comparison_display(pairs),
-                            COMPARE_NOTE))
+        blocks.append(Table("Learned methods compared",
+                            comparison_display(pairs, labels=group.labels), COMPARE_NOTE))
     blocks += _img(fig2_learning(group, out, prefix))
     blocks += _img(fig3_trajectories(group, out, prefix))
     blocks += _img(fig4_energy(group, out, prefix))
@@ -116,7 +143,8 @@ def _group_blocks(group: Group, out: Path, prefix: str, frames: int) -> list[Blo
     extra = stats_frame(group, EXTRA_METRICS)
     if not extra.empty:
         extra.to_csv(out / f"{prefix}metrics.csv", index=False)
-        blocks.append(Table("Complementary metrics", display(extra, EXTRA_METRICS, paper=False),
+        blocks.append(Table("Complementary metrics",
+                            display(extra, EXTRA_METRICS, False, group.labels),
                             "Same statistics as Table 2. Dead nodes at the episode's end; min "
                             "energy over nodes and slots; collisions summed over the episode."))
     tr = training_frame(group)
@@ -159,7 +187,7 @@ def _scaling_blocks(root: Path, index: pd.DataFrame, out: Path) -> list[Block]:
             rows = []
             for (m, x), g in st.groupby(["method", axis], sort=False):
                 r = g.set_index("metric")
-                rows.append({"Method": style.label(str(m)), axis: x,
+                rows.append({"Method": style.label(str(m), labels_of(index)), axis: x,
                              "n": int(r["n"].iloc[0]),
                              "Survival (%)": f"{num(100 * r.loc['survival_rate', 'mean'])} ± "
                                              f"{num(100 * r.loc['survival_rate', 'std'])}",
@@ -185,7 +213,7 @@ def _scenario_blocks(key: str, presets: list[str], index: pd.DataFrame, out: Pat
                                  "Information: what the heuristics may read "
                                  "(information.model, docs/model.md); learned actors read their "
                                  "observation (eq. 11) under every model.")]
-    for title, frame in scenario_tables(st, presets):
+    for title, frame in scenario_tables(st, presets, labels_of(index)):
         blocks.append(Table(f"{title}, method by scenario", frame, STATS_NOTE))
     return blocks
 

@@ -25,7 +25,8 @@ class Group:
     name: str
     index: pd.DataFrame  # rows of mcec.experiments.load_results
     manifest: dict[str, Any] | None = None
-    episodes: pd.DataFrame = field(default_factory=pd.DataFrame)
+    episodes: pd.DataFrame = field(default_factory=pd.DataFrame)  # held-out maps if played
+    episodes_fixed: pd.DataFrame = field(default_factory=pd.DataFrame)  # own map beside them
     timeseries: pd.DataFrame = field(default_factory=pd.DataFrame)
 
     @property
@@ -33,9 +34,21 @@ class Group:
         return self.index[self.index["status"] == "done"].drop_duplicates("run_id")
 
     def load(self) -> Group:
-        self.episodes = load_frames(self.index, "episodes.csv")
+        from mcec.evaluation.runfolder import fixed_episodes, primary_episodes
+
+        every = load_frames(self.index, "episodes.csv")
+        self.episodes = primary_episodes(every) if len(every) else every
+        fixed = fixed_episodes(every) if len(every) else None
+        self.episodes_fixed = fixed if fixed is not None else pd.DataFrame()
         self.timeseries = load_frames(self.index, "timeseries.csv")
         return self
+
+    @property
+    def heldout(self) -> bool:
+        """Whether the group's results are on held-out node maps (``episodes``), with the
+        configuration's own map beside them (``episodes_fixed``)."""
+        return "layout_set" in self.episodes and bool(
+            (self.episodes["layout_set"] == "heldout").any())
 
     def learned_runs(self) -> pd.DataFrame:
         d = self.done
@@ -47,9 +60,22 @@ class Group:
         return yaml_load(Path(str(path)) / rf.RUN_YAML)
 
     @property
+    def labels(self) -> dict[str, str]:
+        """Method -> the name that says what was run (the index's ``label``)."""
+        return labels_of(self.index)
+
+    @property
     def slug(self) -> str:
         """The group's name as a file-name prefix."""
         return self.name.replace("/", "_")
+
+
+def labels_of(index: pd.DataFrame) -> dict[str, str]:
+    """Method -> label of its first run in the index (its runs differ only in seed)."""
+    if "label" not in index:
+        return {}
+    first = index.dropna(subset=["label"]).drop_duplicates("method")
+    return dict(zip(first["method"].astype(str), first["label"].astype(str), strict=True))
 
 
 def yaml_load(path: Path) -> dict[str, Any]:

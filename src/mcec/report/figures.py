@@ -7,6 +7,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
@@ -48,12 +49,12 @@ def new_figure(cols: int = 1, width: float = 6.4, height: float = 4.0) -> tuple[
 
 
 def draw_band(ax: Axes, x: np.ndarray, mean: np.ndarray, std: np.ndarray, method: str,
-              learned: bool, n: int) -> None:
+              learned: bool, n: int, name: str | None = None) -> None:
     """A method's mean line and its ±std band (none where std is NaN: a single unit)."""
     unit = ("seed" if learned else "episode") + ("" if n == 1 else "s")
     c = style.colour(method)
     ax.plot(x, mean, style.linestyle(learned), color=c, lw=1.5,
-            label=f"{style.label(method)} ({n} {unit})")
+            label=f"{name or style.label(method)} ({n} {unit})")
     if np.isfinite(std).any():
         ax.fill_between(x, mean - std, mean + std, color=c, alpha=0.18, lw=0)
 
@@ -61,6 +62,17 @@ def draw_band(ax: Axes, x: np.ndarray, mean: np.ndarray, std: np.ndarray, method
 def _legend(ax: Axes) -> None:
     if ax.get_legend_handles_labels()[0]:
         ax.legend(fontsize=7, framealpha=0.8)
+
+
+def _same_episode_length(group: Group) -> bool:
+    """Whether the trainer's periodic evaluations (on the training env) have Table 2's episode
+    length, so that Fig. 2 may draw them beside its curves."""
+    for run_id in group.learned_runs()["run_id"]:
+        spec = group.run_yaml(str(run_id))
+        train_env = spec.get("train_env") or spec["env"]
+        if train_env["scenario"]["episode_steps"] != spec["env"]["scenario"]["episode_steps"]:
+            return False
+    return True
 
 
 def fig2_learning(group: Group, out_dir: Path, prefix: str = "") -> FigureFile | None:
@@ -74,20 +86,25 @@ def fig2_learning(group: Group, out_dir: Path, prefix: str = "") -> FigureFile |
         g = c.groupby("episode")["episode_reward"]
         stats = g.agg(["mean", "std", "count"])
         draw_band(ax, stats.index.to_numpy(), stats["mean"].to_numpy(),
-                  stats["std"].to_numpy(), m, True, int(c["seed"].nunique()))
-    ev = eval_curves(group)
+                  stats["std"].to_numpy(), m, True, int(c["seed"].nunique()),
+                  style.label(m, group.labels))
+    same = _same_episode_length(group)
+    ev = eval_curves(group) if same else pd.DataFrame()
     for m in style.ordered(ev["method"].unique()) if len(ev) else []:
         e = ev[ev["method"] == m].groupby("episode")["episode_reward"].mean()
         ax.plot(e.index, e.to_numpy(), "o", color=style.colour(m), ms=4, mfc="white",
-                label=f"{style.label(m)}: held-out evaluation")
+                label=f"{style.label(m, group.labels)}: held-out evaluation")
     ax.set_xlabel("training episode")
     ax.set_ylabel("cumulative reward per episode (sum over slots)")
     ax.set_title("Fig. 2: convergence", fontsize=10)
     _legend(ax)
     png, pdf = save(fig, out_dir, prefix + "fig2")
+    circles = ("circles: the trainer's deterministic evaluations on held-out seeds, on "
+               "episodes as long as Table 2's" if same else
+               "the trainer's periodic evaluations are left out: they ran on the training "
+               "env's episodes, shorter than Table 2's")
     caption = (f"Cumulative reward per training episode, trailing mean over {window} episodes; "
-               "circles: the trainer's deterministic evaluations on held-out seeds. Band: ±1 std "
-               "over training seeds.")
+               f"{circles}. Band: ±1 std over training seeds.")
     return FigureFile("fig2", "Fig. 2: cumulative reward per training episode", caption, png,
                       pdf)
 
@@ -107,7 +124,7 @@ def _series(ax: Axes, group: Group, metric: str, scale: float) -> None:
         b = band(sub, metric, "slot")
         learned = bool((sub["kind"] == "learned").any())
         draw_band(ax, b["slot"].to_numpy() * minutes, b["mean"].to_numpy(), b["std"].to_numpy(),
-                  m, learned, int(sub["unit"].nunique()))
+                  m, learned, int(sub["unit"].nunique()), style.label(m, group.labels))
     ax.set_xlabel("time in the episode (min)")
 
 
@@ -157,8 +174,8 @@ def fig6_nodes(group: Group, out_dir: Path, prefix: str = "") -> FigureFile | No
 def fig6_training(group: Group, out_dir: Path, prefix: str = "") -> FigureFile | None:
     """Dead nodes and survival rate per training episode (the paper's Fig. 6 x-axis)."""
     curves, window = learning_curves(group)
-    if curves.empty or "dead_nodes" not in curves:
-        return None
+    if curves.empty or "dead_nodes" not in curves or not (curves["dead_nodes"] > 0).any():
+        return None  # no training episode long enough for a death: nothing to show
     fig, axes = new_figure(2)
     for ax, (metric, ylabel, scale) in zip(
             axes, [("dead_nodes", "dead nodes at the episode's end", 1.0),
@@ -167,12 +184,14 @@ def fig6_training(group: Group, out_dir: Path, prefix: str = "") -> FigureFile |
             c = curves[curves["method"] == m]
             st = c.groupby("episode")[metric].agg(["mean", "std"]) * scale
             draw_band(ax, st.index.to_numpy(), st["mean"].to_numpy(), st["std"].to_numpy(), m,
-                      True, int(c["seed"].nunique()))
+                      True, int(c["seed"].nunique()), style.label(m, group.labels))
         ax.set_xlabel("training episode")
         ax.set_ylabel(ylabel)
         _legend(ax)
     png, pdf = save(fig, out_dir, prefix + "fig6-training")
     caption = (f"Training episodes, trailing mean over {window} episodes; band ±1 std over "
-               "training seeds.")
+               "training seeds. These are the exploring behaviour's episodes (with noise and any "
+               "guide controller, on the training environment), not held-out evaluations: "
+               "Table 2 and Fig. 6 are the policies' results.")
     return FigureFile("fig6-training", "Dead nodes and survival rate per training episode",
                       caption, png, pdf)

@@ -11,6 +11,7 @@ import pandas as pd
 
 from mcec.experiments.results import load_frames
 from mcec.report import style
+from mcec.report.data import labels_of
 from mcec.report.figures import FigureFile, new_figure, save
 from mcec.report.stats import describe, units
 
@@ -72,7 +73,7 @@ def scaling_figure(manifest: dict[str, Any], index: pd.DataFrame, axis: str, out
             ax.errorbar(x[order], s["mean"].to_numpy()[order] * scale,
                         yerr=np.nan_to_num(s["std"].to_numpy()[order] * scale),
                         fmt=style.linestyle(learned) + "o", color=style.colour(m), ms=4,
-                        capsize=3, lw=1.2, label=style.label(m))
+                        capsize=3, lw=1.2, label=style.label(m, labels_of(index)))
             if cats is not None:
                 ax.set_xticks(range(len(cats)), cats)
         ax.set_xlabel(AXIS_LABELS.get(axis, axis))
@@ -122,7 +123,7 @@ def tradeoff_figure(manifest: dict[str, Any], index: pd.DataFrame, out_dir: Path
                     xerr=np.nan_to_num(w[("std", "avg_residual_energy_j")].to_numpy(float)),
                     yerr=np.nan_to_num(w[("std", "min_residual_energy_j")].to_numpy(float)),
                     fmt=style.linestyle(learned) + "o", color=style.colour(m), ms=4, capsize=2,
-                    lw=1.0, label=style.label(m))
+                    lw=1.0, label=style.label(m, labels_of(index)))
     ax.set_xlabel("average residual energy (J)")
     ax.set_ylabel("minimum residual energy (J)")
     ax.legend(fontsize=7)

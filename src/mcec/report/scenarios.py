@@ -39,7 +39,8 @@ def _num(v: float) -> str:
     return f"{v:.3g}" if abs(v) < 1e4 else f"{v:.0f}"
 
 
-def scenario_tables(stats: pd.DataFrame, presets: list[str]) -> list[tuple[str, pd.DataFrame]]:
+def scenario_tables(stats: pd.DataFrame, presets: list[str],
+                    labels: dict[str, str] | None = None) -> list[tuple[str, pd.DataFrame]]:
     """(title, display frame) per metric: a row per method, a column per scenario, cells
     'mean ± std [ci95]' and n."""
     out = []
@@ -49,7 +50,7 @@ def scenario_tables(stats: pd.DataFrame, presets: list[str]) -> list[tuple[str, 
             continue
         rows = []
         for m in style.ordered(st["method"].unique()):
-            row: dict[str, Any] = {"Method": style.label(str(m))}
+            row: dict[str, Any] = {"Method": style.label(str(m), labels)}
             for p in presets:
                 r = st[(st["method"] == m) & (st["preset"] == p)]
                 if r.empty:

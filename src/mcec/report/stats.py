@@ -149,3 +149,69 @@ def _two_sample(xa: np.ndarray, xb: np.ndarray) -> dict[str, float]:
         n_resamples=np.inf if exact else 9_999, rng=np.random.default_rng(0))
     out["p_permutation"] = float(res.pvalue)
     return out
+
+
+EPISODE_KEY = ("layout", "eval_seed", "episode")
+"""What identifies a held-out episode across methods: the node map, the evaluation seed and the
+episode within it (every method plays the same ones)."""
+
+
+def paired(episodes: pd.DataFrame, values: Sequence[str], learned: str, heuristic: str
+           ) -> pd.DataFrame:
+    """A learned method against a heuristic on the same held-out episodes, per metric.
+
+    For each training seed s: d_s = (the learned run's mean over the episodes both played) -
+    (the heuristic's mean over those same episodes); then the mean of d over training seeds, its
+    95% Student-t interval (n - 1 df) and the two-sided one-sample t test of mean d = 0. The unit
+    of variation is the training seed, as for the learned method alone; pairing removes the
+    episodes' variation that both sides share.
+
+    Args:
+        episodes: rows of :func:`mcec.experiments.load_frames` (``episodes.csv``).
+
+    Returns:
+        Long frame: learned, heuristic, metric, n_seeds, n_episodes (shared per seed, the
+        smallest), diff, ci95_low, ci95_high, t, df, p. Interval, t and p are NaN with fewer than
+        2 seeds or when every d_s is the same.
+    """
+    key = [k for k in EPISODE_KEY if k in episodes]
+    h = episodes[episodes["method"] == heuristic]
+    lr = episodes[episodes["method"] == learned]
+    rows = []
+    for v in values:
+        diffs, shared = [], []
+        hv = h.groupby(key)[v].mean()
+        for _, run in lr.groupby("run_id", sort=False):
+            lv = run.groupby(key)[v].mean()
+            common = lv.index.intersection(hv.index)
+            if len(common) == 0:
+                continue
+            diffs.append(float(lv.loc[common].mean() - hv.loc[common].mean()))
+            shared.append(len(common))
+        if not diffs:
+            continue
+        d = np.asarray(diffs)
+        out = {"learned": learned, "heuristic": heuristic, "metric": v, "n_seeds": d.size,
+               "n_episodes": min(shared), "diff": float(d.mean()), "ci95_low": np.nan,
+               "ci95_high": np.nan, "t": np.nan, "df": np.nan, "p": np.nan}
+        if d.size >= 2 and not _constant(d):
+            res = st.ttest_1samp(d, 0.0)
+            ci = res.confidence_interval(0.95)
+            out.update(t=float(res.statistic), df=float(res.df), p=float(res.pvalue),
+                       ci95_low=float(ci.low), ci95_high=float(ci.high))
+        rows.append(out)
+    return pd.DataFrame(rows)
+
+
+def verdict(diff: float, low: float, high: float, unit: str, other: str,
+            higher_is_better: bool = True) -> str:
+    """'better than OTHER by X UNIT, 95% CI [a, b]', 'worse than ...', 'not measurably
+    different from OTHER (...)' when the interval holds 0, or the difference alone when there
+    is no interval (one training seed, or the same difference on every seed)."""
+    if math.isnan(low):
+        return f"{diff:+.4g} {unit} against {other}; no interval (one seed, or no spread)"
+    ci = f"95% CI [{low:.4g}, {high:.4g}]"
+    if low <= 0.0 <= high:
+        return f"not measurably different from {other} ({diff:+.4g} {unit}, {ci})"
+    better = (diff > 0) == higher_is_better
+    return (f"{'better' if better else 'worse'} than {other} by {abs(diff):.4g} {unit}, {ci}")

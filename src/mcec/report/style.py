@@ -3,20 +3,24 @@
 from __future__ import annotations
 
 import zlib
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
+
+from mcec.experiments.names import ALGO_NAMES, HEURISTIC_NAMES
 
 METHOD_ORDER = ("maddpg", "iddpg", "matd3", "partition-greedy", "kmeans", "two-layer", "njnp",
                 "edf", "idle", "random")
-METHOD_LABELS = {
-    "maddpg": "MCEC-MADDPG", "iddpg": "IDDPG", "matd3": "MATD3",
-    "partition-greedy": "Partition-Greedy", "kmeans": "K-Means", "two-layer": "Two-Layer",
-    "njnp": "NJNP", "edf": "EDF", "idle": "Idle (floor)", "random": "Random (floor)",
-}
+METHOD_LABELS = {**ALGO_NAMES, **HEURISTIC_NAMES}
+"""Fallback names by method key. A run's own name comes from its configuration
+(:func:`mcec.experiments.names.run_label`, the index's ``label`` column): "MCEC-MADDPG" only
+for the paper's method."""
 _COLOURS = ("tab:red", "tab:blue", "tab:purple", "tab:green", "tab:orange", "tab:brown",
             "tab:cyan", "tab:olive", "tab:gray", "tab:pink")
 
 
-def label(method: str) -> str:
+def label(method: str, labels: Mapping[str, str] | None = None) -> str:
+    """``labels`` (method -> name, from the runs' configurations) first, then the fallback."""
+    if labels and method in labels:
+        return labels[method]
     return METHOD_LABELS.get(method, method)
 
 

@@ -110,19 +110,27 @@ def _p(v: float) -> str:
     return "-" if math.isnan(v) else f"{v:.3g}"
 
 
+def _metric_info(metrics: tuple[tuple[str, str, float], ...], key: str) -> tuple[str, float]:
+    """(column label, display scale) of a metric key (the key itself and 1 if not listed)."""
+    return next(((lab, scale) for k, lab, scale in metrics if k == key), (key, 1.0))
+
+
+def _interval(low: float, high: float, scale: float) -> str:
+    return "-" if math.isnan(low) else f"[{num(low * scale)}, {num(high * scale)}]"
+
+
 def comparison_display(long: pd.DataFrame,
-                       metrics: tuple[tuple[str, str, float], ...] = COMPARE_METRICS
-                       ) -> pd.DataFrame:
+                       metrics: tuple[tuple[str, str, float], ...] = COMPARE_METRICS,
+                       labels: dict[str, str] | None = None) -> pd.DataFrame:
     """One row per pair and metric, as strings."""
     if long.empty:
         return pd.DataFrame()
-    labels = {k: (lab, scale) for k, lab, scale in metrics}
     rows = []
     for r in long.itertuples():
-        lab, scale = labels.get(str(r.metric), (str(r.metric), 1.0))
-        ci = ("-" if math.isnan(r.ci95_low) else
-              f"[{num(r.ci95_low * scale)}, {num(r.ci95_high * scale)}]")
-        rows.append({"Pair": f"{style.label(str(r.method_a))} - {style.label(str(r.method_b))}",
+        lab, scale = _metric_info(metrics, str(r.metric))
+        ci = _interval(r.ci95_low, r.ci95_high, scale)
+        rows.append({"Pair": f"{style.label(str(r.method_a), labels)} - "
+                             f"{style.label(str(r.method_b), labels)}",
                      "Metric": lab, "Seeds": f"{r.n_a} + {r.n_b}",
                      "Difference": num(r.diff * scale), "95% CI": ci,
                      "Welch t (df)": "-" if math.isnan(r.t) else f"{r.t:.2f} ({r.df:.1f})",
@@ -138,11 +146,24 @@ def table2_frame(group: Group) -> pd.DataFrame:
     scale = {k: s for k, _, s in TABLE2_METRICS}
     for c in ("mean", "std", "ci95_low", "ci95_high"):
         st[c] = st[c] * st["metric"].map(scale)
-    st["paper_mean"] = [PAPER_TABLE2.get(m, {}).get(k, (math.nan, math.nan))[0]
+    labels = group.labels
+    paper = {m: PAPER_TABLE2.get(m, {}) if is_paper_method(m, labels) else {}
+             for m in st["method"].unique()}
+    st["paper_mean"] = [paper[m].get(k, (math.nan, math.nan))[0]
                         for m, k in zip(st["method"], st["metric"], strict=True)]
-    st["paper_std"] = [PAPER_TABLE2.get(m, {}).get(k, (math.nan, math.nan))[1]
+    st["paper_std"] = [paper[m].get(k, (math.nan, math.nan))[1]
                        for m, k in zip(st["method"], st["metric"], strict=True)]
     return st
+
+
+def is_paper_method(method: str, labels: dict[str, str]) -> bool:
+    """Whether ``method`` is what the paper ran, so its Table 2 value may sit beside ours: a
+    learned method whose configuration carries the paper's name, or an untuned heuristic."""
+    from mcec.experiments.names import HEURISTIC_NAMES, PAPER_NAMES
+
+    if method in PAPER_NAMES:
+        return labels.get(method, PAPER_NAMES[method]) == PAPER_NAMES[method]
+    return method in HEURISTIC_NAMES and method in PAPER_TABLE2
 
 
 ROUNDING = 1e-9
@@ -158,7 +179,7 @@ def _cell(mean: float, std: float) -> str:
 
 
 def display(long: pd.DataFrame, metrics: tuple[tuple[str, str, float], ...],
-            paper: bool) -> pd.DataFrame:
+            paper: bool, labels: dict[str, str] | None = None) -> pd.DataFrame:
     """One row per method: n, then 'mean ± std' per metric (and the paper's value)."""
     if long.empty:
         return pd.DataFrame()
@@ -166,7 +187,7 @@ def display(long: pd.DataFrame, metrics: tuple[tuple[str, str, float], ...],
     for m in style.ordered(long["method"].unique()):
         g = long[long["method"] == m].set_index("metric")
         first = g.iloc[0]
-        row = {"Method": style.label(m), "n": f"{int(first['n'])} {first['unit_of']}"}
+        row = {"Method": style.label(m, labels), "n": f"{int(first['n'])} {first['unit_of']}"}
         for key, lab, scale in metrics:
             if key not in g.index:
                 continue
@@ -186,8 +207,75 @@ def training_frame(group: Group) -> pd.DataFrame:
     for r in group.learned_runs().sort_values(["method", "seed"]).itertuples():
         p = Path(str(r.path)) / rf.TRAIN_DIR / "summary.json"
         s = json.loads(p.read_text()) if p.is_file() else {}
-        rows.append({"Method": style.label(str(r.method)), "seed": int(r.seed),
+        rows.append({"Method": style.label(str(r.method), group.labels), "seed": int(r.seed),
                      "episodes": s.get("episodes"), "env steps": s.get("env_steps"),
                      "updates": s.get("updates"), "train wall (s)": s.get("wall_s"),
                      "env steps/s": s.get("env_steps_per_s")})
+    return pd.DataFrame(rows)
+
+
+PAIRED_NOTE = ("Each learned method against a heuristic on the same held-out episodes (node map, "
+               "evaluation seed, episode): per training seed, the run's mean minus the "
+               "heuristic's mean over those episodes, then the mean over training seeds with its "
+               "95% t-interval (n - 1 df) and a one-sample t test of zero. The heuristic is the "
+               "best one on that metric among the tuned heuristics (mcec tune, on training seeds "
+               "and layouts) and, in a second row, among the paper-default ones.")
+
+
+def best_heuristics(group: Group, metric: str) -> list[str]:
+    """The best tuned heuristic on ``metric`` (if any were run) and the best paper-default one
+    (floors excluded), by their mean over the group's episodes."""
+    from mcec.evaluation.tuning import MINIMIZED, TUNED_SUFFIX
+    from mcec.policies.heuristics import FLOORS
+
+    ep = group.episodes
+    h = ep[(ep["kind"] != "learned") & ~ep["method"].isin(FLOORS)]
+    if h.empty or metric not in h:
+        return []
+    means = h.groupby("method")[metric].mean()
+    out = []
+    for tuned in (True, False):
+        sub = means[means.index.str.endswith(TUNED_SUFFIX) == tuned]
+        if len(sub):
+            out.append(str(sub.idxmin() if metric in MINIMIZED else sub.idxmax()))
+    return out
+
+
+def paired_frame(group: Group,
+                 metrics: tuple[tuple[str, str, float], ...] = COMPARE_METRICS) -> pd.DataFrame:
+    """Long frame of :func:`mcec.report.stats.paired`: every learned method against
+    :func:`best_heuristics` per metric (raw units, survival as a fraction)."""
+    from mcec.report.stats import paired
+
+    ep = group.episodes
+    if ep.empty:
+        return pd.DataFrame()
+    learned = style.ordered(ep[ep["kind"] == "learned"]["method"].unique())
+    frames = [paired(ep, [key], m, h) for key, _, _ in metrics if key in ep
+              for m in learned for h in best_heuristics(group, key)]
+    frames = [f for f in frames if not f.empty]
+    return pd.concat(frames, ignore_index=True) if frames else pd.DataFrame()
+
+
+def paired_display(long: pd.DataFrame, labels: dict[str, str] | None = None,
+                   metrics: tuple[tuple[str, str, float], ...] = COMPARE_METRICS
+                   ) -> pd.DataFrame:
+    """One row per (learned, heuristic, metric), as strings, with the verdict in words."""
+    from mcec.evaluation.tuning import MINIMIZED
+    from mcec.report.stats import verdict
+
+    if long.empty:
+        return pd.DataFrame()
+    rows = []
+    for r in long.itertuples():
+        lab, scale = _metric_info(metrics, str(r.metric))
+        unit = lab[lab.rfind("(") + 1:-1] if lab.endswith(")") else ""
+        other = style.label(str(r.heuristic), labels)
+        rows.append({"Learned": style.label(str(r.learned), labels), "Against": other,
+                     "Metric": lab, "Seeds x episodes": f"{r.n_seeds} x {r.n_episodes}",
+                     "Paired difference": num(r.diff * scale),
+                     "95% CI": _interval(r.ci95_low, r.ci95_high, scale),
+                     "p": _p(r.p),
+                     "In words": verdict(r.diff * scale, r.ci95_low * scale, r.ci95_high * scale,
+                                         unit, other, str(r.metric) not in MINIMIZED)})
     return pd.DataFrame(rows)

@@ -32,7 +32,9 @@ def _who(row: Any) -> str:
     """'MCEC-MADDPG, training seed 0' (heuristics have no training seed)."""
     seed = row["seed"]
     tag = "" if seed is None or pd.isna(seed) else f", training seed {int(seed)}"
-    return f"{style.label(str(row['method']))}{tag}"
+    name = row.get("label")
+    name = str(name) if isinstance(name, str) else style.label(str(row["method"]))
+    return f"{name}{tag}"
 
 
 def fig3_trajectories(group: Group, out_dir: Path, prefix: str = "") -> FigureFile | None:

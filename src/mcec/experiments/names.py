@@ -1,0 +1,162 @@
+"""Method names that say what was run.
+
+The paper's names belong to the paper's method only: "MCEC-MADDPG" (and "IDDPG" for its
+independent baseline) is an MLP actor on the eq. 11 observation, velocity actions, critics on the
+joint observation (IDDPG: on the agent's own), the eq. 14 reward, and no prior, no guide
+controller, no extra observation. :func:`departures` lists what a training configuration changes
+of that; :func:`method_name` builds the name from it, e.g.
+``MADDPG [set, pointer, prior, KL, guided, global obs]``. Table 1's hyperparameters (learning
+rates, gamma, budget) are not part of the name; :func:`hyperparameter_changes` lists them.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Mapping
+from typing import Any
+
+from mcec.config import ConfigError, flatten
+from mcec.evaluation.tuning import TUNED_SUFFIX
+
+PAPER_NAMES = {"maddpg": "MCEC-MADDPG", "iddpg": "IDDPG"}
+"""Algorithm -> the paper's name for it, used only for a configuration without departures."""
+
+ALGO_NAMES = {"maddpg": "MADDPG", "iddpg": "IDDPG", "matd3": "MATD3"}
+
+OBSERVATION_TAGS = {"observation.global_nodes": "global obs",
+                    "observation.see_teammates": "teammates"}
+
+HYPERPARAMETERS = ("actor_lr", "critic_lr", "gamma", "tau", "batch_size", "buffer_size",
+                   "n_step", "utd_ratio", "reward_scale", "action_reg", "grad_clip_norm")
+"""TrainConfig fields of Table 1 and the optimiser: changing them tunes the method, it does not
+make another one."""
+
+
+def _norm(name: str) -> str:
+    return re.sub(r"[^a-z0-9]", "", name.lower())
+
+
+RESERVED = {_norm(n) for n in PAPER_NAMES.values()}
+
+
+def departures(train: Mapping[str, Any], train_env: Mapping[str, Any] | None = None,
+               env: Mapping[str, Any] | None = None) -> list[str]:
+    """What a training configuration (a TrainConfig dump) changes of the paper's method, as short
+    tags in a fixed order; ``train_env`` and ``env`` (EnvConfig dumps) add a reward changed for
+    training only."""
+    from mcec.algos.config import TrainConfig
+
+    default = TrainConfig(algo=train.get("algo", "maddpg")).model_dump(mode="json")
+    t, d = flatten(dict(train)), flatten(default)
+    tags: list[str] = []
+    if t.get("features.kind", "raw") != "raw":
+        tags.append(str(t["features.kind"]))
+        if t.get("network.set_actor", "shared") != "shared":
+            tags.append("per-UAV actors")
+    if t.get("network.actor_head", "mlp") != "mlp":
+        tags.append(str(t["network.actor_head"]))
+        if float(t.get("network.pointer_prior", 0.0)) > 0:
+            tags.append("prior")
+    if float(t.get("prior_kl", 0.0)) > 0:
+        tags.append("KL")
+    if t.get("bc_alpha") is not None:
+        tags.append("BC")
+    if float(t.get("cql_alpha", 0.0)) > 0:
+        tags.append("CQL")
+    if t.get("warmup_controller") is not None or int(t.get("guided_envs", 0)) > 0:
+        tags.append("guided")
+    if float(t.get("hover_deadzone", 0.0)) > 0:
+        tags.append("deadzone")
+    if float(t.get("node_shaping", 0.0)) > 0:
+        tags.append("shaping")
+    if t.get("critic_input", d.get("critic_input")) != d.get("critic_input") \
+            and train.get("algo") != "iddpg":
+        tags.append(f"{t['critic_input']} critic")
+    if t.get("features.energy_estimate"):
+        tags.append("energy estimate")
+    obs = {k[len("env_overrides."):]: v for k, v in t.items() if k.startswith("env_overrides.")}
+    for key, value in obs.items():
+        if value:
+            tags.append(OBSERVATION_TAGS.get(key, key.removeprefix("observation.")))
+    if train_env is not None and env is not None:
+        a, b = flatten(dict(train_env)), flatten(dict(env))
+        changed = sorted(k for k in set(a) | set(b) if k.startswith("reward.")
+                         and a.get(k) != b.get(k))
+        if a.get("reward.avg_mode") != b.get("reward.avg_mode") and "reward.avg_mode" in a:
+            tags.append(f"{a['reward.avg_mode']} reward")
+        elif changed:
+            tags.append("reward")
+    return tags
+
+
+def hyperparameter_changes(train: Mapping[str, Any]) -> dict[str, Any]:
+    """Table 1 / optimiser fields that differ from their defaults."""
+    from mcec.algos.config import TrainConfig
+
+    default = TrainConfig(algo=train.get("algo", "maddpg")).model_dump(mode="json")
+    return {k: train[k] for k in HYPERPARAMETERS if k in train and train[k] != default.get(k)}
+
+
+def method_name(train: Mapping[str, Any], train_env: Mapping[str, Any] | None = None,
+                env: Mapping[str, Any] | None = None) -> str:
+    """The paper's name for a configuration without departures, else the algorithm's name with
+    the departures in brackets."""
+    algo = str(train.get("algo", "maddpg"))
+    tags = departures(train, train_env, env)
+    if not tags and algo in PAPER_NAMES:
+        return PAPER_NAMES[algo]
+    base = ALGO_NAMES.get(algo, algo.upper())
+    return f"{base} [{', '.join(tags)}]" if tags else base
+
+
+def check_name(name: str, train: Mapping[str, Any], train_env: Mapping[str, Any] | None,
+               env: Mapping[str, Any] | None, where: str) -> None:
+    """Refuse a short name that claims the paper's method for a configuration departing from it
+    (the algorithm keys ``maddpg``, ``iddpg`` are identifiers, labelled by :func:`method_name`)."""
+    if name in ALGO_NAMES or _norm(name) not in RESERVED:
+        return
+    tags = departures(train, train_env, env)
+    algo = str(train.get("algo", "maddpg"))
+    if tags or PAPER_NAMES.get(algo) is None or _norm(PAPER_NAMES[algo]) != _norm(name):
+        honest = method_name(train, train_env, env)
+        raise ConfigError(f"{where}: {name!r} is the paper's method, and this configuration "
+                          f"is {honest!r}" + (f" (departs in: {', '.join(tags)})" if tags else "")
+                          + "; give it another name")
+
+
+HEURISTIC_NAMES = {
+    "partition-greedy": "Partition-Greedy", "kmeans": "K-Means", "two-layer": "Two-Layer",
+    "njnp": "NJNP", "edf": "EDF", "idle": "Idle (floor)", "random": "Random (floor)",
+}
+
+
+def heuristic_base(method: str) -> str:
+    """``njnp-tuned`` -> ``njnp``; other names unchanged."""
+    return method.removesuffix(TUNED_SUFFIX)
+
+
+def heuristic_name(method: str, params: Mapping[str, Any] | None = None) -> str:
+    """``NJNP``; a tuned one with the parameters that differ from the defaults:
+    ``NJNP tuned (request_threshold=0.97)``."""
+    base = heuristic_base(method)
+    name = HEURISTIC_NAMES.get(base, base)
+    if base == method:
+        return name
+    from mcec.evaluation.harness import policy_params
+    from mcec.policies import make_policy
+
+    default = policy_params(make_policy(base))
+    changed = ", ".join(f"{k}={v}" for k, v in (params or {}).items() if default.get(k) != v)
+    return f"{name} tuned ({changed or 'defaults'})"
+
+
+def run_label(spec: Mapping[str, Any]) -> str:
+    """The display name of a run (a run.yaml): the configuration's honest name for an algorithm
+    key, the sweep's short name for a learned variant, the heuristic's name otherwise."""
+    method = str(spec.get("method"))
+    train = spec.get("train")
+    if train is not None:
+        if method in ALGO_NAMES:
+            return method_name(train, spec.get("train_env"), spec.get("env"))
+        return method
+    return heuristic_name(method, spec.get("controller"))

@@ -1,0 +1,65 @@
+"""Learned methods against heuristics, paired on the same episodes (a hand-computed example),
+the verdict in words, and Table 2's paper column kept for the paper's methods."""
+
+from __future__ import annotations
+
+import math
+
+import pandas as pd
+import pytest
+
+from mcec.report.stats import paired, verdict
+from mcec.report.tables import is_paper_method
+
+EPISODES = [(1_000_000, 1_000_000, 0), (1_000_000, 1_000_001, 0),
+            (1_000_001, 1_000_000, 0), (1_000_001, 1_000_001, 0)]
+
+
+def _rows(method: str, kind: str, run_id: str, values: list[float]) -> list[dict[str, object]]:
+    return [{"method": method, "kind": kind, "run_id": run_id, "layout": lay, "eval_seed": s,
+             "episode": e, "avg_residual_energy_j": v}
+            for (lay, s, e), v in zip(EPISODES, values, strict=False)]
+
+
+def test_paired_interval_on_a_hand_computed_example() -> None:
+    frame = pd.DataFrame(
+        _rows("njnp", "heuristic", "njnp-x", [10, 20, 30, 40])  # mean 25
+        + _rows("maddpg", "learned", "a", [12, 22, 31, 43])  # 27: d = 2
+        + _rows("maddpg", "learned", "b", [11, 20, 30, 43])  # 26: d = 1
+        + _rows("maddpg", "learned", "c", [16, 24, 32, 40]))  # 28: d = 3
+    r = paired(frame, ["avg_residual_energy_j"], "maddpg", "njnp").iloc[0]
+    # d = (2, 1, 3): mean 2, sd 1, se 1/sqrt(3); t(0.975, 2 df) = 4.302653
+    half = 4.302653 / math.sqrt(3)
+    assert (r["n_seeds"], r["n_episodes"]) == (3, 4)
+    assert r["diff"] == pytest.approx(2.0)
+    assert (r["ci95_low"], r["ci95_high"]) == pytest.approx((2 - half, 2 + half), abs=1e-5)
+    assert r["t"] == pytest.approx(2 * math.sqrt(3)) and r["df"] == 2
+    assert r["p"] == pytest.approx(0.07417, abs=1e-4)
+
+
+def test_paired_uses_only_the_episodes_both_played() -> None:
+    frame = pd.DataFrame(
+        _rows("njnp", "heuristic", "njnp-x", [10, 20, 30, 40])
+        + _rows("maddpg", "learned", "a", [13, 23, 33])  # 3 shared episodes: d = 3, not 4
+        + _rows("maddpg", "learned", "b", [10, 20, 30, 40]))  # d = 0
+    r = paired(frame, ["avg_residual_energy_j"], "maddpg", "njnp").iloc[0]
+    assert r["n_episodes"] == 3 and r["diff"] == pytest.approx(1.5)
+    one = paired(frame[frame["run_id"] != "b"], ["avg_residual_energy_j"], "maddpg", "njnp")
+    assert one["n_seeds"].iloc[0] == 1 and math.isnan(one["ci95_low"].iloc[0])
+
+
+def test_verdict_in_words() -> None:
+    assert verdict(3.0, 1.0, 5.0, "J", "NJNP tuned") == \
+        "better than NJNP tuned by 3 J, 95% CI [1, 5]"
+    assert verdict(-3.0, -5.0, -1.0, "J", "NJNP").startswith("worse than NJNP by 3 J")
+    assert verdict(-2.0, -5.0, -1.0, "", "EDF", higher_is_better=False).startswith(
+        "better than EDF")
+    assert verdict(1.0, -1.0, 3.0, "J", "NJNP").startswith("not measurably different from NJNP")
+    assert "no interval" in verdict(1.0, math.nan, math.nan, "J", "NJNP")
+
+
+def test_table2_paper_column_is_for_the_papers_methods_only() -> None:
+    assert is_paper_method("maddpg", {"maddpg": "MCEC-MADDPG"})
+    assert not is_paper_method("maddpg", {"maddpg": "MADDPG [set, pointer]"})
+    assert is_paper_method("kmeans", {}) and not is_paper_method("kmeans-tuned", {})
+    assert not is_paper_method("njnp", {})  # the paper has no NJNP row
