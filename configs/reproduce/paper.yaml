@@ -19,7 +19,12 @@ train:
   keep_checkpoints: 1
   save_buffer: true
   tensorboard: true
+# Every method also plays 5 held-out node maps (docs/reproduce.md, 'Held-out layouts'); the
+# tuned heuristics are those of mcec tune on training seeds and maps (docs/baselines.md).
+tuned: ../tuned/paper-avg_residual_energy_j.yaml
 eval:
   seeds: 20
-methods: [maddpg, iddpg, partition-greedy, kmeans, two-layer, njnp, edf, idle, random]
+  layouts: 5
+methods: [maddpg, iddpg, partition-greedy, kmeans, two-layer, njnp, edf, idle, random,
+          partition-greedy-tuned, kmeans-tuned, two-layer-tuned, njnp-tuned, edf-tuned]
 seeds: [0, 1, 2, 3, 4]

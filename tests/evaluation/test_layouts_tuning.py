@@ -122,3 +122,33 @@ def test_tuning_file_round_trip_and_env_check(tmp_path: Any) -> None:
     (tmp_path / "bad.yaml").write_text("kind: other\n")
     with pytest.raises(ConfigError, match=r"bad\.yaml"):
         load_tuning(tmp_path / "bad.yaml")
+
+
+def test_tune_then_evaluate_tuned_from_the_command_line(
+        tmp_path: Any, capsys: pytest.CaptureFixture[str]) -> None:
+    from mcec.cli import main
+
+    short = ["--set", "scenario.episode_steps=10"]
+    tuning = tmp_path / "t.yaml"
+    assert main(["tune", "--controller", "njnp", "--param", "request_threshold=0.9,0.95",
+                 "--seeds", "2", "--layouts", "2", "--no-progress", "--out", str(tuning),
+                 *short]) == 0
+    assert "tuning file" in capsys.readouterr().out
+    t = load_tuning(tuning)
+    assert t.seeds == [0, 1] and t.layouts == [0, 1] and len(t.table) == 2
+    out = tmp_path / "ev"
+    assert main(["evaluate", "--controller", "njnp", "--tuned", str(tuning), "--layouts", "2",
+                 "--seeds", "3", "--no-progress", "--out", str(out), *short]) == 0
+    text = capsys.readouterr().out
+    assert "2 held-out layouts x 3 seeds" in text and "over 6 episodes" in text
+    import pandas as pd
+
+    ep = pd.read_csv(out / "episodes.csv")
+    assert ep.groupby("controller").size().to_dict() == {"njnp": 6, "njnp-tuned": 6}
+    assert set(ep["layout_set"]) == {"heldout"}
+    # bad input: one line naming the flag or the file
+    assert main(["tune", "--controller", "njnp", "--param", "request_threshold", *short]) == 2
+    assert "--param" in capsys.readouterr().err
+    assert main(["evaluate", "--controller", "njnp", "--tuned", str(tuning), "--seeds", "1",
+                 "--no-progress", "--out", str(out), "--set", "scenario.episode_steps=12"]) == 2
+    assert "tuned on another environment" in capsys.readouterr().err

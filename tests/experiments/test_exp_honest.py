@@ -168,3 +168,15 @@ methods: [njnp, edf]
                  "bad.yaml")
     with pytest.raises(ConfigError, match=r"hypothesis\.metric"):
         load_sweep(bad)
+
+
+@pytest.mark.parametrize("preset", ["quick", "paper"])
+def test_reproduce_presets_play_held_out_maps_and_tuned_heuristics(preset: str) -> None:
+    from mcec.experiments import reproduce_preset
+
+    spec, d = load_sweep(reproduce_preset(preset))
+    assert spec.eval.layouts >= 5
+    runs = {r.run.method: r.run for r in expand(spec, d)}
+    tuned = [m for m in runs if m.endswith("-tuned")]
+    assert len(tuned) == 5 and "njnp" in runs  # the defaults stay beside the tuned ones
+    assert runs["njnp-tuned"].controller != runs["njnp"].controller

@@ -75,6 +75,10 @@ def test_every_figure_and_table_is_written(report: Path) -> None:
     assert "800 J capacitor" in md and "Table 2" in md
     assert not (report / "fig6-training.png").exists()
     assert "Smoke scale: the learned methods are essentially untrained" in md
+    # the ordering sentence, computed from the numbers: every method keeps all nodes alive here
+    assert ("Survival ordering, paper: MCEC-MADDPG > IDDPG > K-Means (61-87.5%); ours on the "
+            "configuration's node map: ") in md
+    assert "heuristics tie with a learned method here (1 of 1)" in md
 
 
 def test_table2_is_ours_beside_the_papers(report: Path, sweep_root: Path) -> None:

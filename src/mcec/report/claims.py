@@ -4,6 +4,7 @@ compares with the paper's. Every sentence is computed from the run folders."""
 
 from __future__ import annotations
 
+import itertools
 import json
 from typing import Any
 
@@ -121,21 +122,37 @@ def ordering_sentence(group: Group) -> Para | None:
     o_order = sorted(common, key=lambda m: -float(ours[m]))
     labels = group.labels
 
-    def names(order: list[str]) -> str:
-        return " > ".join(style.label(m, labels) for m in order)
+    def names(order: list[str], value: dict[str, float]) -> str:
+        out = style.label(order[0], labels)
+        for prev, m in itertools.pairwise(order):
+            tie = abs(value[prev] - value[m]) <= 1e-9 * max(1.0, abs(value[m]))
+            out += (" = " if tie else " > ") + style.label(m, labels)
+        return out
 
     where = "held-out layouts" if group.heldout else "the configuration's node map"
-    text = (f"Survival ordering, paper: {names(p_order)} ({min(paper.values()):.4g}-"
-            f"{max(paper.values()):.4g}%); ours on {where}: {names(o_order)} "
-            f"({100 * float(ours[common].min()):.4g}-{100 * float(ours[common].max()):.4g}%).")
+    mine = {m: 100 * float(ours[m]) for m in common}
+
+    def span(values: list[float]) -> str:
+        lo, hi = min(values), max(values)
+        return f"{lo:.4g}%" if abs(hi - lo) <= 1e-9 * max(1.0, hi) else f"{lo:.4g}-{hi:.4g}%"
+
+    text = (f"Survival ordering, paper: {names(p_order, paper)} ({span(list(paper.values()))}); "
+            f"ours on {where}: {names(o_order, mine)} ({span(list(mine.values()))}).")
     learned = [m for m in common if m in ("maddpg", "iddpg")]
     heur = [m for m in common if m not in learned]
     if learned and heur:
-        above = [h for h in heur if float(ours[h]) > min(float(ours[m]) for m in learned)]
-        text += (" As in the paper, every learned method is above every heuristic." if not above
-                 else f" Unlike the paper, {len(above)} of its {len(heur)} heuristics are above "
-                      "a learned method here, which reverses its heuristics-below-learning "
-                      "ordering.")
+        low = min(mine[m] for m in learned)
+        above = [h for h in heur if mine[h] > low + 1e-9]
+        tied = [h for h in heur if abs(mine[h] - low) <= 1e-9]
+        if above:
+            text += (f" Unlike the paper, heuristics are above a learned method here "
+                     f"({len(above)} of {len(heur)}): our ordering reverses its "
+                     "heuristics-below-learning one.")
+        elif tied:
+            text += (f" Unlike the paper, heuristics tie with a learned method here ({len(tied)} "
+                     f"of {len(heur)}): survival does not separate them as it does there.")
+        else:
+            text += " As in the paper, every learned method is above every heuristic."
     text += " The labels say what each of our methods ran; only rows named as the paper's are "
     text += "its method."
     return Para(text)

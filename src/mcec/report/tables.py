@@ -89,8 +89,8 @@ COMPARE_NOTE = ("Each pair of learned methods, over their training seeds (each r
                 "of the second, with Welch's 95% interval. p: two-sided, Welch's t test and a "
                 "permutation test of the difference of means over every split of the seeds "
                 "(9,999 drawn ones beyond 100,000 splits; with 3 + 3 seeds p cannot go below "
-                "0.1). Heuristics are not paired: their spread is over episodes, not training "
-                "seeds.")
+                "0.1). Heuristics are not in it: their spread is over episodes, not training "
+                "seeds; the paired table above compares learned methods with them.")
 
 
 def comparison_frame(group: Group,
