@@ -25,3 +25,30 @@ def test_a_closed_pipe_ends_quietly(unbuffered: str) -> None:
     err = proc.stderr.read().decode()
     assert proc.wait(timeout=60) == 141
     assert "Traceback" not in err and "BrokenPipeError" not in err, err
+
+
+@pytest.mark.parametrize(("argv", "names"), [
+    (["demo", "--controller", "nosuch"], "--controller"),
+    (["demo", "--seed", "-1"], "--seed"),
+    (["demo", "--set", "controller.nokey=1", "--set", "scenario.episode_steps=5"],
+     "controller.nokey"),
+    (["bench", "env", "--seconds", "0"], "--seconds"),
+    (["bench", "env", "--seconds", "-1"], "--seconds"),
+    (["bench", "train", "--threads", "0"], "--threads"),
+])
+def test_bad_input_is_one_line_naming_the_field(argv: list[str], names: str,
+                                                capsys: pytest.CaptureFixture[str]) -> None:
+    from mcec.cli import main
+
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert names in err and "Traceback" not in err
+
+
+def test_demo_takes_controller_parameters(tmp_path: Path,
+                                          capsys: pytest.CaptureFixture[str]) -> None:
+    from mcec.cli import main
+
+    assert main(["demo", "--set", "controller.request_threshold=0.95", "--set",
+                 "scenario.episode_steps=5", "--out", str(tmp_path)]) == 0
+    assert (tmp_path / "final_state.png").is_file()

@@ -5,7 +5,9 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from mcec.config import parse_overrides
+from mcec.config import ConfigError, parse_overrides
+
+PREFIX = "controller."
 
 
 def add_env_args(p: argparse.ArgumentParser) -> None:
@@ -17,3 +19,33 @@ def add_env_args(p: argparse.ArgumentParser) -> None:
 
 def overrides(args: argparse.Namespace) -> dict[str, Any]:
     return parse_overrides(args.overrides)
+
+
+def split_overrides(items: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
+    """(environment overrides, ``controller.`` overrides with the prefix removed)."""
+    env = {k: v for k, v in items.items() if not k.startswith(PREFIX)}
+    ctl = {k[len(PREFIX):]: v for k, v in items.items() if k.startswith(PREFIX)}
+    return env, ctl
+
+
+def controller_kwargs(names: list[str], ctl: dict[str, Any]) -> dict[str, dict[str, Any]]:
+    """Distribute ``controller.`` overrides over the controllers of the run (see module doc)."""
+    from mcec.policies import accepted_keys, registered
+
+    out: dict[str, dict[str, Any]] = {n: {} for n in names}
+    known = set(registered())
+    for key, value in ctl.items():
+        head, sep, rest = key.partition(".")
+        if sep and head in known:
+            if head not in out:
+                raise ConfigError(f"{PREFIX}{key}: controller {head!r} is not in this run")
+            out[head][rest] = value
+        elif len(names) == 1:
+            out[names[0]][key] = value  # the controller's config rejects unknown keys
+        else:
+            takers = [n for n in names if key in accepted_keys(n)]
+            if not takers:
+                raise ConfigError(f"{PREFIX}{key}: no controller of this run has this parameter")
+            for n in takers:
+                out[n][key] = value
+    return out

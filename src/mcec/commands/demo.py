@@ -1,5 +1,6 @@
-"""``mcec demo``: one episode of the paper scenario with a simple controller; prints the episode's
-metrics and writes a picture of the final state."""
+"""``mcec demo``: one episode of the paper scenario with a heuristic controller; prints the
+episode's metrics and writes a picture of the final state. ``--set`` takes environment keys and,
+as in ``mcec evaluate``, the controller's parameters (``controller.request_threshold=0.95``)."""
 
 from __future__ import annotations
 
@@ -8,14 +9,15 @@ from pathlib import Path
 
 import numpy as np
 
-from mcec.commands.common import add_env_args, overrides
-from mcec.config import load_env_config
+from mcec.commands.common import add_env_args, controller_kwargs, overrides, split_overrides
+from mcec.config import ConfigError, load_env_config
 from mcec.envs import make_vec_env
 from mcec.policies import make_policy
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("demo", help="run one short episode and draw the final state")
+    p = sub.add_parser("demo", help="run one short episode and draw the final state",
+                       description=__doc__)
     add_env_args(p)
     p.add_argument("--controller", default="njnp",
                    help="registered controller (default: njnp, nearest job next)")
@@ -28,9 +30,21 @@ def run(args: argparse.Namespace) -> int:
     from rich.console import Console
     from rich.table import Table
 
-    cfg = load_env_config(args.preset, overrides(args))
+    from mcec.policies import registered
+
+    if args.controller not in registered():
+        raise ConfigError(f"--controller: unknown controller {args.controller!r}; known: "
+                          f"{sorted(registered())}")
+    if args.seed < 0:
+        raise ConfigError(f"--seed must be >= 0, got {args.seed}")
+    env_over, ctl = split_overrides(overrides(args))
+    cfg = load_env_config(args.preset, env_over)
     env = make_vec_env(1, cfg)
-    policy = make_policy(args.controller)
+    try:
+        policy = make_policy(args.controller, **controller_kwargs([args.controller], ctl)[
+            args.controller])
+    except TypeError as exc:  # a controller without a config model got an unknown argument
+        raise ConfigError(f"controller.*: {exc}") from None
     obs, _ = env.reset(seed=args.seed)
     policy.reset(env, np.ones(1, dtype=bool))
     trails: list[list[np.ndarray]] = [[p[:2].copy()] for p in env.core.state.uav_pos[0]]
