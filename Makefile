@@ -1,6 +1,6 @@
 # Every target creates the local virtual environment (.venv) on first use.
 # PyTorch: a CPU-only machine gets the CPU build (the local wheel if the machine has one, else the
-# CPU index), never the multi-GB CUDA build. See docs/install.md.
+# CPU index), never the multi-GB CUDA build: scripts/install_torch.sh, and README.md.
 VENV ?= .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
@@ -9,6 +9,7 @@ TORCH_VERSION ?= 2.13.0
 .PHONY: setup demo test test-expensive lint bench clean
 
 $(STAMP): pyproject.toml
+	@echo "Installing mcec into $(VENV): pip, PyTorch $(TORCH_VERSION) (a CPU build without an NVIDIA GPU), then mcec and its dependencies; 1-3 minutes"
 	python3 -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade "pip>=24"
 	sh scripts/install_torch.sh $(PY) $(TORCH_VERSION)

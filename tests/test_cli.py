@@ -52,3 +52,18 @@ def test_demo_takes_controller_parameters(tmp_path: Path,
     assert main(["demo", "--set", "controller.request_threshold=0.95", "--set",
                  "scenario.episode_steps=5", "--out", str(tmp_path)]) == 0
     assert (tmp_path / "final_state.png").is_file()
+
+
+def test_help_texts_are_plain_text(capsys: pytest.CaptureFixture[str]) -> None:
+    from mcec.cli import COMMANDS, main
+
+    for argv in ([], *([c] for c in COMMANDS)):
+        with pytest.raises(SystemExit):
+            main([*argv, "--help"])
+        out = capsys.readouterr().out
+        assert "``" not in out and ":mod:" not in out and ":func:" not in out, argv
+        if argv:  # every command describes itself beyond its one-line help
+            assert len(" ".join(out.split("options:")[0].split("\n\n")[1:]).split()) > 8, argv
+    from mcec.cli import build_parser
+
+    assert "(mcec COMMAND --help)" in " ".join(build_parser().format_help().split())

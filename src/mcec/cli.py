@@ -1,5 +1,7 @@
-"""The ``mcec`` command: a thin layer over the Python API. Each subcommand lives in
-``mcec.commands.<name>`` and exposes ``add_parser(subparsers)``, which sets ``func``."""
+"""The mcec command: simulate, evaluate, tune, train, sweep and report (mcec COMMAND --help).
+
+A thin layer over the Python API: each subcommand lives in ``mcec.commands.<name>`` and exposes
+``add_parser(subparsers)``, which sets ``func``."""
 
 from __future__ import annotations
 

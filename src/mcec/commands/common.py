@@ -3,11 +3,19 @@
 from __future__ import annotations
 
 import argparse
+import re
 from typing import Any
 
 from mcec.config import ConfigError, parse_overrides
 
 PREFIX = "controller."
+
+
+def plain(doc: str | None) -> str:
+    """A module docstring as help text: reStructuredText roles and literals as plain text
+    (``:mod:`mcec.x``` -> ``mcec.x``, double backticks -> none)."""
+    text = re.sub(r":[a-z]+:`~?([^`]+)`", r"\1", doc or "")
+    return text.replace("``", "")
 
 
 def add_env_args(p: argparse.ArgumentParser) -> None:

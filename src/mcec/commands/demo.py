@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-from mcec.commands.common import add_env_args, controller_kwargs, overrides, split_overrides
+from mcec.commands.common import add_env_args, controller_kwargs, overrides, plain, split_overrides
 from mcec.config import ConfigError, load_env_config
 from mcec.envs import make_vec_env
 from mcec.policies import make_policy
@@ -17,7 +17,7 @@ from mcec.policies import make_policy
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("demo", help="run one short episode and draw the final state",
-                       description=__doc__)
+                       description=plain(__doc__))
     add_env_args(p)
     p.add_argument("--controller", default="njnp",
                    help="registered controller (default: njnp, nearest job next)")

@@ -13,13 +13,20 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from mcec.commands.common import PREFIX, add_env_args, controller_kwargs, overrides, split_overrides
+from mcec.commands.common import (
+    PREFIX,
+    add_env_args,
+    controller_kwargs,
+    overrides,
+    plain,
+    split_overrides,
+)
 from mcec.config import ConfigError
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("evaluate", help="evaluate controllers on the evaluation seeds",
-                       description=__doc__)
+                       description=plain(__doc__))
     who = p.add_mutually_exclusive_group(required=True)
     who.add_argument("--controller", help="registered controller, or 'all' for every heuristic")
     who.add_argument("--policy", type=Path, metavar="RUN_OR_CHECKPOINT",

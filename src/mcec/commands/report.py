@@ -7,10 +7,12 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from mcec.commands.common import plain
+
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("report", help="build the report of a run or sweep folder from its files",
-                       description=__doc__)
+                       description=plain(__doc__))
     p.add_argument("folder", type=Path, help="a sweep folder (mcec sweep/reproduce --out) or a "
                    "run folder")
     p.add_argument("--out", type=Path, default=None, help="report folder (default FOLDER/report)")

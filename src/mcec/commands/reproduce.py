@@ -13,12 +13,13 @@ import argparse
 import time
 from pathlib import Path
 
+from mcec.commands.common import plain
 from mcec.commands.sweep import add_backend_args, printer, summarize
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("reproduce", help="train, evaluate and report the paper's comparison",
-                       description=__doc__)
+                       description=plain(__doc__))
     p.add_argument("--preset", default="smoke",
                    help="smoke | quick | paper, or a sweep file (default smoke)")
     p.add_argument("--seeds", type=int, default=None,

@@ -13,6 +13,8 @@ import time
 from pathlib import Path
 from typing import Any
 
+from mcec.commands.common import plain
+
 
 def add_backend_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--backend", choices=["local", "ray", "serial"], default="local",
@@ -27,7 +29,7 @@ def add_backend_args(p: argparse.ArgumentParser) -> None:
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("sweep", help="run a sweep file (grid x methods x seeds)",
-                       description=__doc__)
+                       description=plain(__doc__))
     p.add_argument("file", help="sweep file, or the name of one in configs/sweeps/")
     p.add_argument("--out", type=Path, default=None,
                    help="sweep folder (default runs/sweeps/NAME)")

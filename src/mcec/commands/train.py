@@ -14,12 +14,13 @@ import time
 from pathlib import Path
 from typing import Any
 
-from mcec.commands.common import add_env_args, overrides
+from mcec.commands.common import add_env_args, overrides, plain
 from mcec.config import ConfigError
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("train", help="train MADDPG / IDDPG / MATD3 (see docs/training.md)")
+    p = sub.add_parser("train", help="train MADDPG / IDDPG / MATD3 (see docs/training.md)",
+                       description=plain(__doc__))
     add_env_args(p)
     p.add_argument("--algo", choices=["maddpg", "iddpg", "matd3"], default=None,
                    help="algorithm (default: the config's, maddpg)")

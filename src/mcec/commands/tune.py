@@ -13,14 +13,14 @@ import argparse
 from pathlib import Path
 from typing import Any
 
-from mcec.commands.common import add_env_args, overrides
+from mcec.commands.common import add_env_args, overrides, plain
 from mcec.config import ConfigError
 from mcec.config.loader import parse_value
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("tune", help="tune heuristics on training seeds and layouts",
-                       description=__doc__)
+                       description=plain(__doc__))
     p.add_argument("--controller", required=True,
                    help="a heuristic, or 'all' for every heuristic but the floors")
     p.add_argument("--param", action="append", default=[], metavar="KEY=V1,V2,...",
