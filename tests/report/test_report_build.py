@@ -123,7 +123,9 @@ def test_learned_methods_are_compared_over_training_seeds(report: Path,
              for k in itertools.combinations(range(4), 2)]
     extreme = np.mean(np.abs(diffs) >= abs(a.mean() - b.mean()) - 1e-9)
     assert row["p_permutation"] == pytest.approx(extreme)
-    assert "Learned methods compared" in (report / "report.md").read_text()
+    md = (report / "report.md").read_text()
+    assert "Learned methods compared" in md
+    assert "with 2 + 2 seeds p cannot go below 0.33" in md and "3 + 3" not in md
 
 
 def test_scaling_table_has_each_method_at_each_value(report: Path) -> None:

@@ -40,8 +40,15 @@ def _num(v: float) -> str:
     return f"{v:.4g}" if abs(v) < 1e5 else f"{v:.3e}"
 
 
+ROUNDING = 1e-9
+"""A spread below this fraction of the mean (or below 1e-12) is float rounding, shown as 0: the
+same controller's episodes summed in another order differ in the last bits."""
+
+
 def cell(mean: float, std: float, lo: float, hi: float, scale: float = 1.0) -> str:
     """'mean ± std' over '[95% CI]', scaled for display."""
+    if not math.isnan(std) and std <= max(ROUNDING * abs(mean), 1e-12):
+        return f"{_num(mean * scale)} ± 0\n[{_num(mean * scale)}, {_num(mean * scale)}]"
     return (f"{_num(mean * scale)} ± {_num(std * scale)}\n"
             f"[{_num(lo * scale)}, {_num(hi * scale)}]")
 

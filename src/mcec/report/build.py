@@ -35,11 +35,11 @@ from mcec.report.figures import (
 from mcec.report.html import to_html
 from mcec.report.scaling import scaling_figure, tradeoff_figure
 from mcec.report.tables import (
-    COMPARE_NOTE,
     EXTRA_METRICS,
     PAIRED_NOTE,
     TABLE2_METRICS,
     UNITS_NOTE,
+    compare_note,
     comparison_display,
     comparison_frame,
     display,
@@ -130,7 +130,8 @@ def _group_blocks(group: Group, out: Path, prefix: str, frames: int) -> list[Blo
     if not pairs.empty:
         pairs.to_csv(out / f"{prefix}comparisons.csv", index=False)
         blocks.append(Table("Learned methods compared",
-                            comparison_display(pairs, labels=group.labels), COMPARE_NOTE))
+                            comparison_display(pairs, labels=group.labels),
+                            compare_note(pairs)))
     blocks += _img(fig2_learning(group, out, prefix))
     blocks += _img(fig3_trajectories(group, out, prefix))
     blocks += _img(fig4_energy(group, out, prefix))

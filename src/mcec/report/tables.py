@@ -88,9 +88,18 @@ COMPARE_NOTE = ("Each pair of learned methods, over their training seeds (each r
                 "averaged over its held-out episodes). Difference: mean of the first minus mean "
                 "of the second, with Welch's 95% interval. p: two-sided, Welch's t test and a "
                 "permutation test of the difference of means over every split of the seeds "
-                "(9,999 drawn ones beyond 100,000 splits; with 3 + 3 seeds p cannot go below "
-                "0.1). Heuristics are not in it: their spread is over episodes, not training "
-                "seeds; the paired table above compares learned methods with them.")
+                "(9,999 drawn ones beyond 100,000 splits). Heuristics are not in it: their "
+                "spread is over episodes, not training seeds; the paired table above compares "
+                "learned methods with them.")
+
+
+def compare_note(pairs: pd.DataFrame) -> str:
+    """:data:`COMPARE_NOTE` with the smallest p the permutation test can give at the seed
+    counts of ``pairs`` (2 / C(n_a + n_b, n_a): the two most extreme splits)."""
+    sizes = sorted({(int(a), int(b)) for a, b in zip(pairs["n_a"], pairs["n_b"], strict=True)})
+    floors = [f"with {a} + {b} seeds p cannot go below {min(1.0, 2 / math.comb(a + b, a)):.2g}"
+              for a, b in sizes if a >= 1 and b >= 1]
+    return COMPARE_NOTE + (f" Here, {'; '.join(floors)}." if floors else "")
 
 
 def comparison_frame(group: Group,
