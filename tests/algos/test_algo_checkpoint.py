@@ -71,7 +71,7 @@ def _bad_files(tmp_path: Path, good: Path) -> dict[str, Path]:
 
 @pytest.mark.parametrize("kind,needle", [("truncated", "unreadable"), ("flipped", "sha256"),
                                          ("foreign", "not an mcec checkpoint"),
-                                         ("garbage", "unreadable")])
+                                         ("garbage", "not an mcec checkpoint")])
 def test_bad_files_are_rejected_naming_the_file(trained: Trainer, tmp_path: Path, kind: str,
                                                 needle: str) -> None:
     good = resolve_checkpoint(trained.run_dir)

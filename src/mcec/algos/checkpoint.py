@@ -16,6 +16,7 @@ from __future__ import annotations
 import hashlib
 import io
 import os
+import pickle
 import re
 from pathlib import Path
 from typing import Any
@@ -120,6 +121,8 @@ def load_checkpoint(path: Path, spaces: dict[str, Any] | None = None) -> dict[st
         raise CheckpointError(f"{path}: no such checkpoint file")
     try:
         outer = torch.load(path, map_location="cpu", weights_only=True)
+    except pickle.UnpicklingError:  # a file of something else; torch's own message is long
+        raise CheckpointError(f"not an mcec checkpoint: {path}") from None
     except Exception as exc:
         raise CheckpointError(f"{path}: unreadable, truncated or not a torch file "
                               f"({type(exc).__name__}: {str(exc).splitlines()[0][:200]})") from None
@@ -144,9 +147,17 @@ def load_checkpoint(path: Path, spaces: dict[str, Any] | None = None) -> dict[st
     return dict(payload)
 
 
+def run_folder(path: Path) -> Path:
+    """The trainer's folder of ``path``: ``path/train`` for a sweep's run folder (run.yaml,
+    train/), ``path`` itself otherwise."""
+    if path.is_dir() and not (path / "checkpoints").is_dir() and (path / "train").is_dir():
+        return path / "train"
+    return path
+
+
 def resolve_checkpoint(path: Path) -> Path:
     """A checkpoint file, or a run folder's newest checkpoint (``RUN/checkpoints/ckpt-*.pt``)."""
-    path = Path(path)
+    path = run_folder(Path(path))
     if path.is_dir():
         folder = path / "checkpoints" if (path / "checkpoints").is_dir() else path
         found = list_checkpoints(folder)

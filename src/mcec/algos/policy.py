@@ -16,6 +16,7 @@ from mcec.algos.checkpoint import (
     load_checkpoint,
     load_weights,
     resolve_checkpoint,
+    run_folder,
 )
 from mcec.algos.config import TrainConfig
 from mcec.algos.features import hover_deadzone
@@ -107,8 +108,9 @@ def load_policy(path: str | Path, env_cfg: EnvConfig | None = None) -> LearnedPo
     ``network.set_actor: per_uav``): for it, only the action space and the observation options
     must match, and the actor is built for ``env_cfg``.
     """
-    best = Path(path) / "checkpoints" / BEST
-    ckpt = best if Path(path).is_dir() and best.is_file() else resolve_checkpoint(Path(path))
+    path = run_folder(Path(path))
+    best = path / "checkpoints" / BEST
+    ckpt = best if path.is_dir() and best.is_file() else resolve_checkpoint(path)
     payload = load_checkpoint(ckpt)
     stored_env = payload["config"].get("env")
     trained_on = EnvConfig.model_validate(stored_env) if stored_env is not None else None

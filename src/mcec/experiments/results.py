@@ -76,29 +76,39 @@ def read_run(run_dir: Path) -> dict[str, Any]:
         "method": spec.get("method"), "label": _label(spec),
         "kind": "learned" if spec.get("train") is not None else "heuristic",
         "seed": spec.get("seed"), "wall_s": done.get("wall_s"), "train_s": done.get("train_s"),
-        "eval_s": done.get("eval_s"), "error": None,
+        "eval_s": done.get("eval_s"), "error": None, "eval_dir": str(run_dir / rf.EVAL_DIR),
+        "train_dir": str(run_dir / rf.TRAIN_DIR) if (run_dir / rf.TRAIN_DIR).is_dir() else None,
+        "controller": None,
     }
     err = run_dir / rf.ERROR
     if row["status"] == "failed":
         lines = [ln for ln in err.read_text().strip().splitlines() if ln.strip()]
         row["error"] = lines[-1] if lines else "failed"
-    episodes = run_dir / rf.EVAL_DIR / "episodes.csv"
-    if row["status"] == "done" and episodes.is_file():
-        from mcec.evaluation.runfolder import fixed_episodes, primary_episodes
-        from mcec.sim.core import EPISODE_METRICS
+    return _with_metrics(row)
 
-        all_df = pd.read_csv(episodes)
-        df = primary_episodes(all_df)
-        fixed = fixed_episodes(all_df)
-        row["n_episodes"] = len(df)
-        row["layouts"] = "heldout" if fixed is not None or (
-            "layout_set" in df and (df["layout_set"] == "heldout").any()) else "fixed"
-        for m in EPISODE_METRICS:
-            if m in df:
-                row[m] = float(df[m].mean())
-                row[f"{m}_std"] = float(df[m].std(ddof=1)) if len(df) > 1 else float("nan")
-                if fixed is not None:
-                    row[f"{m}_fixed"] = float(fixed[m].mean())
+
+def _with_metrics(row: dict[str, Any]) -> dict[str, Any]:
+    """Add the episode-metric means of a done run (its rows of ``eval_dir/episodes.csv``)."""
+    episodes = Path(str(row["eval_dir"])) / "episodes.csv" if row.get("eval_dir") else None
+    if row["status"] != "done" or episodes is None or not episodes.is_file():
+        return row
+    from mcec.evaluation.runfolder import fixed_episodes, primary_episodes
+    from mcec.sim.core import EPISODE_METRICS
+
+    all_df = pd.read_csv(episodes)
+    if row.get("controller") is not None:
+        all_df = all_df[all_df["controller"] == row["controller"]]
+    df = primary_episodes(all_df)
+    fixed = fixed_episodes(all_df)
+    row["n_episodes"] = len(df)
+    row["layouts"] = "heldout" if fixed is not None or (
+        "layout_set" in df and (df["layout_set"] == "heldout").any()) else "fixed"
+    for m in EPISODE_METRICS:
+        if m in df:
+            row[m] = float(df[m].mean())
+            row[f"{m}_std"] = float(df[m].std(ddof=1)) if len(df) > 1 else float("nan")
+            if fixed is not None:
+                row[f"{m}_fixed"] = float(fixed[m].mean())
     return row
 
 
@@ -126,6 +136,12 @@ def load_results(folder: str | Path) -> pd.DataFrame:
     """
     root = Path(folder)
     rows = {str(d.resolve()): read_run(d) for d in find_run_dirs(root)}
+    if not rows:  # an evaluate or train folder, or a folder of them (mcec.experiments.adopted)
+        from mcec.experiments.adopted import adopt
+
+        dirs = [root] if adopt(root) else sorted(p for p in root.iterdir() if p.is_dir()) \
+            if root.is_dir() else []
+        rows = {f"{d.resolve()}#{r['run_id']}": _with_metrics(r) for d in dirs for r in adopt(d)}
     df = pd.DataFrame(list(_memberships(root, rows)))
     if df.empty:
         return pd.DataFrame(columns=["sweep", "run_id", "path", "status", "method", "kind",
@@ -141,10 +157,17 @@ def load_frames(index: pd.DataFrame, name: str) -> pd.DataFrame:
     for row in index.drop_duplicates("run_id").itertuples():
         if row.status != "done":
             continue
-        path = Path(str(row.path)) / rf.EVAL_DIR / name
+        eval_dir = getattr(row, "eval_dir", None)
+        base = Path(str(eval_dir)) if isinstance(eval_dir, str) else Path(str(row.path)) / \
+            rf.EVAL_DIR
+        path = base / name
         if not path.is_file():
             continue
-        df = pd.read_csv(path).rename(columns={"seed": "eval_seed"})
+        df = pd.read_csv(path)
+        controller = getattr(row, "controller", None)
+        if isinstance(controller, str):
+            df = df[df["controller"] == controller]
+        df = df.rename(columns={"seed": "eval_seed"})
         df.insert(0, "run_id", row.run_id)
         df.insert(1, "method", row.method)
         df.insert(2, "kind", row.kind)

@@ -53,11 +53,17 @@ class Group:
     def learned_runs(self) -> pd.DataFrame:
         d = self.done
         return d[(d["kind"] == "learned")
-                 & d["path"].map(lambda p: (Path(p) / rf.TRAIN_DIR / "metrics.csv").is_file())]
+                 & d.apply(lambda r: (train_dir(r) / "metrics.csv").is_file(), axis=1)]
 
     def run_yaml(self, run_id: str) -> dict[str, Any]:
-        path = self.index.loc[self.index["run_id"] == run_id, "path"].iloc[0]
-        return yaml_load(Path(str(path)) / rf.RUN_YAML)
+        """The run's ``run.yaml``; for an evaluate or train folder, its equivalent."""
+        row = self.index.loc[self.index["run_id"] == run_id].iloc[0]
+        path = Path(str(row["path"])) / rf.RUN_YAML
+        if path.is_file():
+            return yaml_load(path)
+        from mcec.experiments.adopted import spec_of
+
+        return spec_of(row)
 
     @property
     def labels(self) -> dict[str, str]:
@@ -68,6 +74,12 @@ class Group:
     def slug(self) -> str:
         """The group's name as a file-name prefix."""
         return self.name.replace("/", "_")
+
+
+def train_dir(row: Any) -> Path:
+    """The trainer's folder of an index row (a sweep run's ``train/``, or a train folder)."""
+    value = row.get("train_dir")
+    return Path(str(value)) if isinstance(value, str) else Path(str(row["path"])) / rf.TRAIN_DIR
 
 
 def labels_of(index: pd.DataFrame) -> dict[str, str]:
@@ -112,7 +124,7 @@ def learning_curves(group: Group, window: int | None = None) -> tuple[pd.DataFra
     runs = group.learned_runs()
     if runs.empty:
         return pd.DataFrame(), 0
-    dirs = [Path(p) / rf.TRAIN_DIR for p in runs["path"]]
+    dirs = [train_dir(r) for _, r in runs.iterrows()]
     if window is None:
         longest = max(len(pd.read_csv(d / "metrics.csv")) for d in dirs)
         window = max(1, min(50, longest // 10))
@@ -125,11 +137,11 @@ def eval_curves(group: Group) -> pd.DataFrame:
     """The trainer's periodic held-out evaluations (``train/eval.csv``), tagged with method and
     seed."""
     frames = []
-    for row in group.learned_runs().itertuples():
-        path = Path(str(row.path)) / rf.TRAIN_DIR / "eval.csv"
+    for _, row in group.learned_runs().iterrows():
+        path = train_dir(row) / "eval.csv"
         if path.is_file():
             df = pd.read_csv(path).drop_duplicates("episode", keep="last")
-            df["method"], df["seed"] = row.method, row.seed
+            df["method"], df["seed"] = row["method"], row["seed"]
             frames.append(df)
     return pd.concat(frames, ignore_index=True) if frames else pd.DataFrame()
 

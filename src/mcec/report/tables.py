@@ -5,13 +5,11 @@ from __future__ import annotations
 
 import json
 import math
-from pathlib import Path
 
 import pandas as pd
 
-from mcec.experiments import runfolder as rf
 from mcec.report import style
-from mcec.report.data import Group
+from mcec.report.data import Group, train_dir
 from mcec.report.stats import compare, describe, units
 
 TABLE2_METRICS = (
@@ -213,10 +211,11 @@ def display(long: pd.DataFrame, metrics: tuple[tuple[str, str, float], ...],
 def training_frame(group: Group) -> pd.DataFrame:
     """One row per learned run: its budget and cost (``train/summary.json``)."""
     rows = []
-    for r in group.learned_runs().sort_values(["method", "seed"]).itertuples():
-        p = Path(str(r.path)) / rf.TRAIN_DIR / "summary.json"
+    for _, r in group.learned_runs().sort_values(["method", "seed"]).iterrows():
+        p = train_dir(r) / "summary.json"
         s = json.loads(p.read_text()) if p.is_file() else {}
-        rows.append({"Method": style.label(str(r.method), group.labels), "seed": int(r.seed),
+        rows.append({"Method": style.label(str(r["method"]), group.labels),
+                     "seed": int(r["seed"]),
                      "episodes": s.get("episodes"), "env steps": s.get("env_steps"),
                      "updates": s.get("updates"), "train wall (s)": s.get("wall_s"),
                      "env steps/s": s.get("env_steps_per_s")})
