@@ -13,7 +13,8 @@ import sys
 from mcec import __version__
 from mcec.config import ConfigError
 
-COMMANDS = ("demo", "bench", "evaluate", "tune", "train", "sweep", "reproduce", "report")
+COMMANDS = ("demo", "bench", "evaluate", "tune", "train", "sweep", "reproduce", "report",
+            "archive")
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -1,0 +1,86 @@
+"""Copy the small files of a sweep folder into ``results/``, so that ``mcec report`` rebuilds every
+figure and table from the repository alone.
+
+Kept: the manifests (``sweeps/``), the results index, and per run ``run.yaml``, ``done``,
+``error.txt``, the whole ``eval/`` folder (episodes, time series, summaries, seeds, timings),
+``trajectory.npz``, and of ``train/`` the configuration, the training and validation curves and
+the summary, with the validation-selected (else the newest) checkpoint when it is below
+``max_weights_bytes`` once its replay buffer is dropped. Never replay buffers, TensorBoard files
+or older checkpoints.
+"""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+from mcec.experiments import runfolder as rf
+
+TRAIN_FILES = ("config.yaml", "metrics.csv", "eval.csv", "summary.json")
+RUN_FILES = (rf.RUN_YAML, "done", rf.ERROR, rf.TRAJECTORY)
+
+
+def _weights(train: Path) -> Path | None:
+    folder = train / "checkpoints"
+    best = folder / "best.pt"
+    if best.is_file():
+        return best
+    found = sorted(folder.glob("ckpt-*.pt"))
+    return found[-1] if found else None
+
+
+def archive(src: str | Path, dst: str | Path, max_weights_bytes: int = 1_000_000) -> list[Path]:
+    """Copy the small files of sweep folder ``src`` to ``dst`` (created; files overwritten);
+    returns the files written. A shared training (``trained/``) is copied where the run's
+    ``train`` link points, so the archive has no links."""
+    src, dst = Path(src), Path(dst)
+    if not (src / rf.SWEEPS_DIR).is_dir():
+        from mcec.config import ConfigError
+
+        raise ConfigError(f"{src}: not a sweep folder (no {rf.SWEEPS_DIR}/)")
+    written: list[Path] = []
+
+    def put(path: Path, rel: Path) -> None:
+        target = dst / rel
+        target.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(path, target)
+        written.append(target)
+
+    for man in sorted((src / rf.SWEEPS_DIR).glob("*.yaml")):
+        put(man, Path(rf.SWEEPS_DIR) / man.name)
+    if (src / rf.RESULTS_CSV).is_file():
+        put(src / rf.RESULTS_CSV, Path(rf.RESULTS_CSV))
+    for run in sorted(p for p in (src / rf.RUNS_DIR).iterdir() if p.is_dir()):
+        rel = Path(rf.RUNS_DIR) / run.name
+        for name in RUN_FILES:
+            if (run / name).is_file():
+                put(run / name, rel / name)
+        for f in sorted((run / rf.EVAL_DIR).glob("*")) if (run / rf.EVAL_DIR).is_dir() else []:
+            if f.is_file():
+                put(f, rel / rf.EVAL_DIR / f.name)
+        train = (run / rf.TRAIN_DIR).resolve()
+        if train.is_dir():
+            for name in TRAIN_FILES:
+                if (train / name).is_file():
+                    put(train / name, rel / rf.TRAIN_DIR / name)
+            weights = _weights(train)
+            if weights is not None:
+                target = dst / rel / rf.TRAIN_DIR / "checkpoints" / weights.name
+                if _without_buffer(weights, target, max_weights_bytes):
+                    written.append(target)
+    return written
+
+
+def _without_buffer(src: Path, target: Path, max_bytes: int) -> bool:
+    """Write ``src`` to ``target`` without its replay buffer (the policy's networks, optimizer
+    and counters stay, so ``mcec evaluate --policy`` loads it); False, writing nothing, when that
+    is larger than ``max_bytes``."""
+    from mcec.algos.checkpoint import load_checkpoint, save_checkpoint
+
+    payload = load_checkpoint(src)
+    payload["buffer"] = None
+    save_checkpoint(target, payload)
+    if target.stat().st_size > max_bytes:
+        target.unlink()
+        return False
+    return True

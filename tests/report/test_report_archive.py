@@ -1,0 +1,31 @@
+"""mcec archive keeps what the report needs and a loadable policy, and leaves the buffers."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pandas as pd
+
+from mcec.algos.checkpoint import load_checkpoint
+from mcec.cli import main
+
+
+def test_archive_rebuilds_the_same_report_without_buffers(sweep_root: Path,
+                                                          tmp_path: Path) -> None:
+    out = tmp_path / "results" / "tiny"
+    assert main(["archive", str(sweep_root), str(out)]) == 0
+    files = [p for p in out.rglob("*") if p.is_file()]
+    assert files and not any(p.is_symlink() for p in out.rglob("*"))
+    weights = [p for p in files if p.suffix == ".pt"]
+    assert weights and all(load_checkpoint(p)["buffer"] is None for p in weights)
+    assert all(p.stat().st_size < 1_000_000 for p in files)
+    assert not any("tb" in p.parts for p in files)
+    for folder in (sweep_root, out):
+        assert main(["report", str(folder), "--out", str(tmp_path / folder.name / "r"),
+                     "--frames", "0"]) == 0
+    a = pd.read_csv(tmp_path / sweep_root.name / "r" / "table2.csv")
+    b = pd.read_csv(tmp_path / "tiny" / "r" / "table2.csv")
+    pd.testing.assert_frame_equal(a, b)
+    run = next((out / "runs").glob("maddpg-s0-*"))
+    assert main(["evaluate", "--policy", str(run), "--seeds", "1", "--no-progress", "--out",
+                 str(tmp_path / "ev"), "--set", "scenario.episode_steps=20"]) == 0
