@@ -220,6 +220,13 @@ class Trainer:
             bar.close()
             self.logger.close()
         self._write_summary()
+        if self.updates == 0 and cfg.episodes > 0:
+            import warnings
+
+            msg = (f"no update ran: {self.env_steps} env steps of training, and learning starts "
+                   f"after warmup_steps = {cfg.warmup_steps}; the policy is the untrained one "
+                   "(raise episodes or lower warmup_steps)")
+            warnings.warn(msg, RuntimeWarning, stacklevel=2)
         return self.last_eval
 
     def _round(self) -> tuple[list[dict[str, Any]], dict[str, float]]:
