@@ -1,9 +1,22 @@
 """mcec: multi-UAV collaborative energy charging for battery-free SWIPT sensor networks."""
 
+from typing import Any
+
 from mcec.config import ConfigError, EnvConfig, load_env_config
 from mcec.envs import BSSNParallelEnv, BSSNVecEnv, make_env, make_vec_env
 
 __version__ = "0.1.0"
+
+
+def __getattr__(name: str) -> Any:
+    """``mcec.evaluate`` and ``mcec.train`` (:mod:`mcec.api`), imported on first use: ``train``
+    loads PyTorch, which ``import mcec`` does not."""
+    if name in ("evaluate", "train"):
+        from mcec import api
+
+        return getattr(api, name)
+    raise AttributeError(f"module 'mcec' has no attribute {name!r}")
+
 
 __all__ = [
     "BSSNParallelEnv",
@@ -11,7 +24,9 @@ __all__ = [
     "ConfigError",
     "EnvConfig",
     "__version__",
+    "evaluate",
     "load_env_config",
     "make_env",
     "make_vec_env",
+    "train",
 ]
