@@ -26,6 +26,15 @@ def test_archive_rebuilds_the_same_report_without_buffers(sweep_root: Path,
     a = pd.read_csv(tmp_path / sweep_root.name / "r" / "table2.csv")
     b = pd.read_csv(tmp_path / "tiny" / "r" / "table2.csv")
     pd.testing.assert_frame_equal(a, b)
+    # the slot-by-slot series travel gzipped and read back the same (Figs. 4-6)
+    from mcec.experiments import load_frames, load_results
+
+    assert list(out.rglob("timeseries.csv.gz")) and not list(out.rglob("timeseries.csv"))
+    cols = ["method", "train_seed", "eval_seed", "slot", "reward"]
+    ts = [load_frames(load_results(f), "timeseries.csv")[cols].sort_values(cols[:4],
+                                                                           ignore_index=True)
+          for f in (sweep_root, out)]
+    pd.testing.assert_frame_equal(ts[0], ts[1])
     run = next((out / "runs").glob("maddpg-s0-*"))
     assert main(["evaluate", "--policy", str(run), "--seeds", "1", "--no-progress", "--out",
                  str(tmp_path / "ev"), "--set", "scenario.episode_steps=20"]) == 0

@@ -2,7 +2,8 @@
 figure and table from the repository alone.
 
 Kept: the manifests (``sweeps/``), the results index, and per run ``run.yaml``, ``done``,
-``error.txt``, the whole ``eval/`` folder (episodes, time series, summaries, seeds, timings),
+``error.txt``, the whole ``eval/`` folder (episodes, summaries, seeds, timings, and the time
+series gzipped),
 ``trajectory.npz``, and of ``train/`` the configuration, the training and validation curves and
 the summary, with the validation-selected (else the newest) checkpoint when it is below
 ``max_weights_bytes`` once its replay buffer is dropped. Never replay buffers, TensorBoard files
@@ -11,11 +12,15 @@ or older checkpoints.
 
 from __future__ import annotations
 
+import gzip
 import shutil
 from pathlib import Path
 
 from mcec.experiments import runfolder as rf
 
+COMPRESSED = ("timeseries.csv",)
+"""Evaluation files written gzipped (``NAME.gz``, which the results index reads as well): the
+slot-by-slot series are the large ones."""
 TRAIN_FILES = ("config.yaml", "metrics.csv", "eval.csv", "summary.json")
 RUN_FILES = (rf.RUN_YAML, "done", rf.ERROR, rf.TRAJECTORY)
 
@@ -56,7 +61,13 @@ def archive(src: str | Path, dst: str | Path, max_weights_bytes: int = 1_000_000
             if (run / name).is_file():
                 put(run / name, rel / name)
         for f in sorted((run / rf.EVAL_DIR).glob("*")) if (run / rf.EVAL_DIR).is_dir() else []:
-            if f.is_file():
+            if f.name in COMPRESSED:
+                target = dst / rel / rf.EVAL_DIR / f"{f.name}.gz"
+                target.parent.mkdir(parents=True, exist_ok=True)
+                with open(f, "rb") as fin, gzip.GzipFile(target, "wb", mtime=0) as fout:
+                    shutil.copyfileobj(fin, fout)
+                written.append(target)
+            elif f.is_file():
                 put(f, rel / rf.EVAL_DIR / f.name)
         train = (run / rf.TRAIN_DIR).resolve()
         if train.is_dir():

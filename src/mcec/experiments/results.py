@@ -150,7 +150,8 @@ def load_results(folder: str | Path) -> pd.DataFrame:
 
 
 def load_frames(index: pd.DataFrame, name: str) -> pd.DataFrame:
-    """Concatenate ``eval/NAME`` (episodes.csv or timeseries.csv) of the done runs of an index,
+    """Concatenate ``eval/NAME`` (episodes.csv or timeseries.csv, or NAME.gz) of the done runs of
+    an index,
     each row tagged with run_id, method, kind and seed (the training seed; the evaluation seed is
     the CSV's own ``seed`` column, renamed ``eval_seed``)."""
     frames = []
@@ -162,7 +163,9 @@ def load_frames(index: pd.DataFrame, name: str) -> pd.DataFrame:
             rf.EVAL_DIR
         path = base / name
         if not path.is_file():
-            continue
+            path = base / f"{name}.gz"  # as mcec archive writes the large ones
+            if not path.is_file():
+                continue
         df = pd.read_csv(path)
         controller = getattr(row, "controller", None)
         if isinstance(controller, str):

@@ -108,6 +108,7 @@ def methods_table(group: Group) -> Table:
 def ordering_sentence(group: Group) -> Para | None:
     """How our ordering of the paper's methods and their survival rates compare with its
     Table 2, on the methods both have."""
+    from mcec.experiments.names import PAPER_NAMES
     from mcec.report.tables import PAPER_TABLE2
 
     ep = group.episodes
@@ -122,11 +123,11 @@ def ordering_sentence(group: Group) -> Para | None:
     o_order = sorted(common, key=lambda m: -float(ours[m]))
     labels = group.labels
 
-    def names(order: list[str], value: dict[str, float]) -> str:
-        out = style.label(order[0], labels)
+    def names(order: list[str], value: dict[str, float], own: dict[str, str]) -> str:
+        out = style.label(order[0], own)
         for prev, m in itertools.pairwise(order):
             tie = abs(value[prev] - value[m]) <= 1e-9 * max(1.0, abs(value[m]))
-            out += (" = " if tie else " > ") + style.label(m, labels)
+            out += (" = " if tie else " > ") + style.label(m, own)
         return out
 
     where = "held-out layouts" if group.heldout else "the configuration's node map"
@@ -136,8 +137,9 @@ def ordering_sentence(group: Group) -> Para | None:
         lo, hi = min(values), max(values)
         return f"{lo:.4g}%" if abs(hi - lo) <= 1e-9 * max(1.0, hi) else f"{lo:.4g}-{hi:.4g}%"
 
-    text = (f"Survival ordering, paper: {names(p_order, paper)} ({span(list(paper.values()))}); "
-            f"ours on {where}: {names(o_order, mine)} ({span(list(mine.values()))}).")
+    text = (f"Survival ordering, paper: {names(p_order, paper, PAPER_NAMES)} "
+            f"({span(list(paper.values()))}); ours on {where}: {names(o_order, mine, labels)} "
+            f"({span(list(mine.values()))}).")
     learned = [m for m in common if m in ("maddpg", "iddpg")]
     heur = [m for m in common if m not in learned]
     if learned and heur:

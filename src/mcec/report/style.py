@@ -37,7 +37,14 @@ def linestyle(learned: bool) -> str:
 
 
 def ordered(methods: Iterable[str]) -> list[str]:
-    """Methods in table order: the paper's (learned first), then any others by name."""
+    """Methods in table order: the paper's learned methods, then other learned variants by name
+    (any name that is neither known nor ``NAME-tuned``), then the heuristics in the paper's
+    order, each tuned one right after its default, then any other tuned ones."""
     ms = set(methods)
-    known = [m for m in METHOD_ORDER if m in ms]
-    return known + sorted(ms - set(known))
+    tuned = {m for m in ms if m.endswith("-tuned")}
+    learned = [m for m in ("maddpg", "iddpg", "matd3") if m in ms]
+    variants = sorted(ms - set(METHOD_ORDER) - tuned)
+    heur: list[str] = []
+    for m in METHOD_ORDER[3:]:
+        heur += [x for x in (m, f"{m}-tuned") if x in ms]
+    return learned + variants + heur + sorted(tuned - set(heur))
