@@ -38,3 +38,18 @@ def test_archive_rebuilds_the_same_report_without_buffers(sweep_root: Path,
     run = next((out / "runs").glob("maddpg-s0-*"))
     assert main(["evaluate", "--policy", str(run), "--seeds", "1", "--no-progress", "--out",
                  str(tmp_path / "ev"), "--set", "scenario.episode_steps=20"]) == 0
+
+
+def test_committed_results_rebuild_their_tables(tmp_path: Path) -> None:
+    """Every folder of results/ rebuilds the tables committed beside it, from its files alone."""
+    root = Path(__file__).resolve().parents[2] / "results"
+    folders = sorted(p for p in root.iterdir() if (p / "sweeps").is_dir())
+    assert folders, "results/ holds no committed sweep"
+    for folder in folders:
+        out = tmp_path / folder.name
+        assert main(["report", str(folder), "--out", str(out), "--frames", "0"]) == 0
+        for table in sorted((folder / "report").glob("*.csv")):
+            if table.name == "results.csv":  # the index holds this machine's paths
+                continue
+            pd.testing.assert_frame_equal(pd.read_csv(out / table.name), pd.read_csv(table),
+                                          check_exact=False, rtol=1e-12)
