@@ -31,10 +31,13 @@ def test_archive_rebuilds_the_same_report_without_buffers(sweep_root: Path,
 
     assert list(out.rglob("timeseries.csv.gz")) and not list(out.rglob("timeseries.csv"))
     cols = ["method", "train_seed", "eval_seed", "slot", "reward"]
-    ts = [load_frames(load_results(f), "timeseries.csv")[cols].sort_values(cols[:4],
-                                                                           ignore_index=True)
-          for f in (sweep_root, out)]
-    pd.testing.assert_frame_equal(ts[0], ts[1])
+    indexes = [load_results(f) for f in (sweep_root, out)]
+    ts = [load_frames(ix[ix["sweep"] == "tiny"], "timeseries.csv")[cols].sort_values(
+        cols[:4], ignore_index=True) for ix in indexes]
+    assert len(ts[0]) and pd.testing.assert_frame_equal(ts[0], ts[1]) is None
+    # a grid sweep's report draws no series: its runs travel without them
+    grid = indexes[1][indexes[1]["sweep"] == "grid"]
+    assert load_frames(grid, "timeseries.csv").empty and len(load_frames(grid, "episodes.csv"))
     run = next((out / "runs").glob("maddpg-s0-*"))
     assert main(["evaluate", "--policy", str(run), "--seeds", "1", "--no-progress", "--out",
                  str(tmp_path / "ev"), "--set", "scenario.episode_steps=20"]) == 0

@@ -3,7 +3,7 @@ figure and table from the repository alone.
 
 Kept: the manifests (``sweeps/``), the results index, and per run ``run.yaml``, ``done``,
 ``error.txt``, the whole ``eval/`` folder (episodes, summaries, seeds, timings, and the time
-series gzipped),
+series gzipped, for the runs of a sweep without a grid: a grid's report draws none),
 ``trajectory.npz``, and of ``train/`` the configuration, the training and validation curves and
 the summary, with the validation-selected (else the newest) checkpoint when it is below
 ``max_weights_bytes`` once its replay buffer is dropped. Never replay buffers, TensorBoard files
@@ -15,6 +15,8 @@ from __future__ import annotations
 import gzip
 import shutil
 from pathlib import Path
+
+import yaml
 
 from mcec.experiments import runfolder as rf
 
@@ -51,8 +53,12 @@ def archive(src: str | Path, dst: str | Path, max_weights_bytes: int = 1_000_000
         shutil.copyfile(path, target)
         written.append(target)
 
+    series: set[str] = set()  # runs of a sweep without a grid: the report draws their series
     for man in sorted((src / rf.SWEEPS_DIR).glob("*.yaml")):
         put(man, Path(rf.SWEEPS_DIR) / man.name)
+        data = yaml.safe_load(man.read_text()) or {}
+        if not data.get("grid"):
+            series |= {str(r["run_id"]) for r in data.get("runs", [])}
     if (src / rf.RESULTS_CSV).is_file():
         put(src / rf.RESULTS_CSV, Path(rf.RESULTS_CSV))
     for run in sorted(p for p in (src / rf.RUNS_DIR).iterdir() if p.is_dir()):
@@ -61,6 +67,8 @@ def archive(src: str | Path, dst: str | Path, max_weights_bytes: int = 1_000_000
             if (run / name).is_file():
                 put(run / name, rel / name)
         for f in sorted((run / rf.EVAL_DIR).glob("*")) if (run / rf.EVAL_DIR).is_dir() else []:
+            if f.name in COMPRESSED and run.name not in series:
+                continue  # a grid sweep's report tabulates episodes, it draws no time series
             if f.name in COMPRESSED:
                 target = dst / rel / rf.EVAL_DIR / f"{f.name}.gz"
                 target.parent.mkdir(parents=True, exist_ok=True)
