@@ -9,6 +9,7 @@ from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from matplotlib.patches import Circle
+from matplotlib.text import Text
 from numpy.typing import NDArray
 
 from mcec.config import EnvConfig
@@ -31,11 +32,38 @@ def draw_field(
 ) -> NDArray[np.uint8]:
     """An (H, W, 3) uint8 image: nodes coloured by energy, dead nodes as black crosses, UAVs with
     their recent trails and charging radius (filled while charging)."""
+    fig = field_figure(cfg, node_xy, energy, alive, uav_pos, trails, charging, title, size_px)
+    canvas = fig.canvas
+    assert isinstance(canvas, FigureCanvasAgg)
+    canvas.draw()
+    return np.asarray(canvas.buffer_rgba())[..., :3].copy()
+
+
+def field_figure(
+    cfg: EnvConfig,
+    node_xy: NDArray[np.float64],
+    energy: NDArray[np.float64],
+    alive: NDArray[np.bool_],
+    uav_pos: NDArray[np.float64],
+    trails: Sequence[NDArray[np.float64]],
+    charging: NDArray[np.bool_],
+    title: str = "",
+    size_px: int = 640,
+) -> Figure:
+    """The figure :func:`draw_field` renders (a square of ``size_px`` pixels). Room is left for
+    the axis labels, and a long title wraps, so that no text leaves the canvas."""
+    import textwrap
+
     dpi = 100
     fig = Figure(figsize=(size_px / dpi, size_px / dpi), dpi=dpi)
-    canvas = FigureCanvasAgg(fig)
-    ax = fig.add_axes((0.08, 0.08, 0.78, 0.86))
-    cax = fig.add_axes((0.88, 0.08, 0.03, 0.86))
+    FigureCanvasAgg(fig)
+    # margins in pixels (tick and axis labels need the same room at any size); the field is
+    # square, the colour bar beside it as tall, the title wrapped to the field's width
+    lines = textwrap.wrap(title, width=max(20, int((size_px - 170) / 6.0))) or [""]
+    field = min(size_px - 70 - 100, size_px - 50 - (14 + 14 * len(lines)))
+    px = 1.0 / size_px
+    ax = fig.add_axes((70 * px, 50 * px, field * px, field * px))
+    cax = fig.add_axes(((70 + field + 12) * px, 50 * px, 14 * px, field * px))
     side = cfg.scenario.area_size_m
     live = alive
     sc = ax.scatter(node_xy[live, 0], node_xy[live, 1], c=energy[live], cmap="viridis",
@@ -51,11 +79,26 @@ def draw_field(
         ax.plot(tr[:, 0], tr[:, 1], "-", color=c, lw=0.8, alpha=0.7)
         ax.add_patch(_circle(uav_pos[j, :2], max(r, side / 200), c, bool(charging[j])))
         ax.plot(uav_pos[j, 0], uav_pos[j, 1], marker="^", color=c, ms=8, mec="k",
-                label=f"uav_{j}")
-    style_field_axes(ax, side, title)
+                label=f"UAV {j + 1}")
+    style_field_axes(ax, side, "\n".join(lines))
+    return fig
+
+
+def clipped_texts(fig: Figure) -> list[str]:
+    """The visible texts of a drawn figure that reach outside its canvas (none is the aim)."""
+    canvas = fig.canvas
+    assert isinstance(canvas, FigureCanvasAgg)
     canvas.draw()
-    img = np.asarray(canvas.buffer_rgba())[..., :3].copy()
-    return img
+    renderer = canvas.get_renderer()
+    width, height = canvas.get_width_height()
+    out = []
+    for text in fig.findobj(Text):
+        if not text.get_visible() or not text.get_text().strip():
+            continue
+        box = text.get_window_extent(renderer)
+        if box.x0 < -0.5 or box.y0 < -0.5 or box.x1 > width + 0.5 or box.y1 > height + 0.5:
+            out.append(text.get_text())
+    return out
 
 
 def style_field_axes(ax: Axes, side_m: float, title: str) -> None:

@@ -66,12 +66,18 @@ def fig3_trajectories(group: Group, out_dir: Path, prefix: str = "") -> FigureFi
     main = np.where(counts.sum(1) > 0, counts.argmax(1), -1)
     cmap = ListedColormap([UAV_COLOURS[j % len(UAV_COLOURS)] for j in range(m)])
     served = main >= 0
-    bx.scatter(xy[~served, 0], xy[~served, 1], c="lightgray", s=22, edgecolors="k",
-               linewidths=0.3, label="never charged")
-    bx.scatter(xy[served, 0], xy[served, 1], c=main[served], cmap=cmap, vmin=-0.5,
-               vmax=m - 0.5, s=30, edgecolors="k", linewidths=0.3)
-    for j in range(m):
-        bx.plot([], [], "o", color=UAV_COLOURS[j % len(UAV_COLOURS)], label=f"UAV {j + 1}")
+    if (~served).any():
+        bx.scatter(xy[~served, 0], xy[~served, 1], c="lightgray", s=22, edgecolors="k",
+                   linewidths=0.3, label="never charged")
+    if served.any():
+        bx.scatter(xy[served, 0], xy[served, 1], c=main[served], cmap=cmap, vmin=-0.5,
+                   vmax=m - 0.5, s=30, edgecolors="k", linewidths=0.3)
+        for j in np.unique(main[served]):
+            bx.plot([], [], "o", color=UAV_COLOURS[int(j) % len(UAV_COLOURS)],
+                    label=f"UAV {int(j) + 1}")
+    else:
+        bx.text(0.5, 0.5, "no node was charged", transform=bx.transAxes, ha="center",
+                va="center", fontsize=10)
     for a, title in ((ax, "(a) trajectories (o start, ^ end)"),
                      (bx, "(b) nodes by the UAV that charged them most")):
         style_field_axes(a, side, title)
@@ -84,7 +90,7 @@ def fig3_trajectories(group: Group, out_dir: Path, prefix: str = "") -> FigureFi
 
 
 def animation(group: Group, out_dir: Path, prefix: str = "", max_frames: int = 60,
-              size_px: int = 420, fps: float = 8.0) -> tuple[Path, str] | None:
+              size_px: int = 640, fps: float = 8.0) -> tuple[Path, str] | None:
     """A GIF of the episode of Fig. 3 (at most ``max_frames`` frames, evenly spaced slots);
     returns (path, caption)."""
     import imageio.v3 as iio
