@@ -84,6 +84,7 @@ def _warm_buffer(tmp_path: Path, env_cfg: EnvConfig, n: int) -> dict[str, np.nda
     return out
 
 
+@pytest.mark.filterwarnings("ignore:no update ran")  # warm-up only: the buffer is the point
 def test_a_run_stores_the_n_step_sums_of_its_one_step_transitions(
         tmp_path: Path, env_cfg: EnvConfig) -> None:
     one, three = _warm_buffer(tmp_path, env_cfg, 1), _warm_buffer(tmp_path, env_cfg, 3)
