@@ -19,7 +19,7 @@ $(STAMP): pyproject.toml
 setup: $(STAMP)
 
 demo: $(STAMP)
-	$(VENV)/bin/mcec reproduce --preset smoke
+	$(VENV)/bin/mcec reproduce --preset demo
 
 test: $(STAMP)
 	$(PY) -m ruff check src tests

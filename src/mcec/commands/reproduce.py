@@ -2,11 +2,12 @@
 and IDDPG on several seeds, evaluates them and every heuristic on the same held-out seeds, and
 builds the report (Figs. 2-6, Table 2 beside the paper's values, an animation, report.html).
 
-Presets (configs/reproduce/): smoke (about a minute on 2 cores: a check of the machinery, its
-learned methods untrained), quick (under half an hour), paper (the Table 1 budget: 5000 episodes
-of 500 slots per run, hours). quick and paper play every method on 5 held-out node maps too, with
-the tuned heuristics beside the defaults. Running the same command again
-skips the runs that are done. See docs/reproduce.md.
+Presets (configs/reproduce/): demo (about a minute, no training: the committed policies of
+results/charge-kl-long-heldout beside every heuristic; make demo), smoke (about a minute on 2
+cores: a check of the machinery, its learned methods untrained), quick (under half an hour),
+paper (the Table 1 budget: 5000 episodes of 500 slots per run, hours). quick and paper play every
+method on 5 held-out node maps too, with the tuned heuristics beside the defaults. Running the
+same command again skips the runs that are done. See docs/reproduce.md.
 """
 
 from __future__ import annotations

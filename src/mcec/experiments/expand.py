@@ -120,7 +120,15 @@ def check_methods(spec: SweepSpec, tuned: Collection[str] = ()) -> None:
             raise ConfigError(f"learned.{name}: not among this sweep's methods")
         if "seed" in variant:
             raise ConfigError(f"learned.{name}.seed: set by the sweep's seeds, not here")
-    learned = algos | set(spec.learned)
+    for name in spec.pretrained:
+        if name in algos or name in heuristics or name in spec.learned:
+            raise ConfigError(f"pretrained.{name}: the name of an algorithm, a heuristic or a "
+                              "learned variant; choose another")
+        if name not in spec.methods:
+            raise ConfigError(f"pretrained.{name}: not among this sweep's methods")
+        if not spec.pretrained[name]:
+            raise ConfigError(f"pretrained.{name}: needs at least one training folder")
+    learned = algos | set(spec.learned) | set(spec.pretrained)
     known = sorted(learned | heuristics)
     for m in spec.methods:
         if m not in known:
@@ -191,6 +199,39 @@ def _learned_runs(spec: SweepSpec, method: str, env_cfg: EnvConfig,
     return runs
 
 
+def _pretrained_runs(spec: SweepSpec, method: str, env_cfg: EnvConfig,
+                     base_dir: Path | None) -> list[RunSpec]:
+    """One run per training folder of ``pretrained.METHOD``: its own TrainConfig and training
+    env, evaluated on the sweep's env (with the observation options it was trained with)."""
+    import yaml
+
+    from mcec.algos.config import TrainConfig
+
+    runs = []
+    for entry in spec.pretrained[method]:
+        path = Path(entry)
+        if not path.is_absolute() and base_dir is not None:
+            path = base_dir / path
+        folder = path / "train" if (path / "train" / "config.yaml").is_file() else path
+        cfg_file = folder / "config.yaml"
+        if not cfg_file.is_file():
+            raise ConfigError(f"pretrained.{method}: {entry}: no training folder (config.yaml "
+                              "with train: and env:)")
+        data = yaml.safe_load(cfg_file.read_text()) or {}
+        if "train" not in data or "env" not in data:
+            raise ConfigError(f"pretrained.{method}: {cfg_file} is not a training config")
+        train_cfg = TrainConfig.model_validate(data["train"])
+        eval_env = load_env_config(env_cfg, train_cfg.env_overrides)
+        train = train_cfg.model_dump(mode="json")
+        check_name(method, train, data["env"], eval_env.model_dump(mode="json"),
+                   f"pretrained.{method}")
+        runs.append(RunSpec(method=method, seed=train_cfg.seed,
+                            env=eval_env.model_dump(mode="json"), train=train,
+                            train_env=data["env"], eval=spec.eval,
+                            pretrained=str(folder.resolve())))
+    return runs
+
+
 def _heuristic_run(spec: SweepSpec, method: str, env_cfg: EnvConfig,
                    ctl_point: Mapping[str, Any], eval_spec: EvalSpec,
                    tunings: list[Tuning]) -> RunSpec:
@@ -235,9 +276,12 @@ def expand(spec: SweepSpec, base_dir: Path | None = None) -> list[SweepRun]:
             raise ConfigError(f"{where}: {exc}") from None
         for method in spec.methods:
             try:
-                runs = (_learned_runs(spec, method, env_cfg, train_point) if method in learned
-                        else [_heuristic_run(spec, method, env_cfg, ctl_point, spec.eval,
-                                             tunings)])
+                if method in spec.pretrained:
+                    runs = _pretrained_runs(spec, method, env_cfg, base_dir)
+                elif method in learned:
+                    runs = _learned_runs(spec, method, env_cfg, train_point)
+                else:
+                    runs = [_heuristic_run(spec, method, env_cfg, ctl_point, spec.eval, tunings)]
             except ConfigError as exc:
                 raise ConfigError(f"{where}, method {method}: {exc}") from None
             for run in runs:
@@ -256,7 +300,7 @@ def share_trainings(runs: list[SweepRun]) -> list[SweepRun]:
     out = []
     for r in runs:
         tid = r.run.training_id
-        if tid is not None and count[tid] > 1:
+        if tid is not None and count[tid] > 1 and r.run.pretrained is None:
             r = SweepRun(r.run.model_copy(update={"shared_training": tid}), r.points)
         out.append(r)
     return out

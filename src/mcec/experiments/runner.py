@@ -124,6 +124,17 @@ def _train_shared(run: RunSpec, run_dir: Path) -> float:
     return wall
 
 
+def _adopt_training(run: RunSpec, train_dir: Path) -> None:
+    """A pretrained run: copy its finished training folder (curves, summary, checkpoints) into
+    the run folder, so that the run folder holds what its report draws."""
+    assert run.pretrained is not None
+    src = Path(run.pretrained)
+    if not any((src / "checkpoints").glob("*.pt")):
+        raise FileNotFoundError(f"{src}: no checkpoint to evaluate")
+    shutil.copytree(src, train_dir, dirs_exist_ok=True,
+                    ignore=shutil.ignore_patterns("tb", "*.tmp-*"))
+
+
 def _policy(run: RunSpec, run_dir: Path, env_cfg: Any) -> Any:
     if run.kind == "learned":
         from mcec.algos import load_policy
@@ -152,7 +163,9 @@ def execute_run(run: RunSpec, run_dir: str | Path) -> RunOutcome:
         configure_threads(threads)
         _prepare(run, path)
         train_s = 0.0
-        if run.shared_training is not None:
+        if run.pretrained is not None:
+            _adopt_training(run, path / rf.TRAIN_DIR)
+        elif run.shared_training is not None:
             train_s = _train_shared(run, path)
         elif run.kind == "learned":
             train_s = _train(run, path / rf.TRAIN_DIR)

@@ -108,6 +108,11 @@ class SweepSpec(_Frozen):
         "TrainConfig fields applied on top of train (nested or dotted), with algo (maddpg, "
         "iddpg, matd3) unless the name is an algorithm; e.g. an untrained baseline "
         "{algo: matd3, episodes: 0}.")
+    pretrained: dict[str, tuple[str, ...]] = Field(
+        default_factory=dict, description="Learned methods played from finished training "
+        "folders instead of trained: name -> run folders (a sweep's run folder or its train/, "
+        "paths relative to the sweep file), one per training seed; e.g. the committed "
+        "results/*/runs/*. The sweep's seeds do not apply to them.")
     tuned: tuple[str, ...] = Field(
         (), description="Tuning files of mcec tune (paths relative to the sweep file): methods "
         "NAME-tuned play NAME with the parameters a file chose, from the first file tuned on "
@@ -172,6 +177,7 @@ IDENTITY_NEUTRAL: tuple[tuple[tuple[str, ...], Any], ...] = (
     (("train", "features", "energy_estimate"), False),
     (("train", "network", "set_actor"), "shared"),
     (("eval", "layouts"), 0),
+    (("pretrained",), None),
 )
 """(path in a run's dump, value): fields added after run folders existed, at the value that
 reproduces the runs made before the field. While a field has that value it is left out of the
@@ -205,6 +211,9 @@ class RunSpec(_Frozen):
     train_env: dict[str, Any] | None = Field(None, description="EnvConfig while training.")
     controller: dict[str, Any] | None = Field(None, description="Heuristic parameters.")
     eval: EvalSpec = EvalSpec()
+    pretrained: str | None = Field(
+        None, description="A finished training folder this learned run evaluates instead of "
+        "training (SweepSpec.pretrained).")
     shared_training: str | None = Field(
         None, description="Folder name, under the sweep's trained/, of a training that runs "
         "of this sweep with the same method, seed, train and train_env share: the policy is "
@@ -247,7 +256,7 @@ class RunSpec(_Frozen):
         evaluation slots of a heuristic."""
         steps = int(self.env["scenario"]["episode_steps"])
         evals = self.eval.seeds * self.eval.episodes * steps
-        if self.train is None:
+        if self.train is None or self.pretrained is not None:
             return evals
         train_env = self.train_env or self.env
         return int(self.train["episodes"]) * int(train_env["scenario"]["episode_steps"]) + evals

@@ -149,7 +149,7 @@ def eval_curves(group: Group) -> pd.DataFrame:
 def trajectory_run(group: Group, prefer: tuple[str, ...] = ("maddpg", "matd3", "iddpg")
                    ) -> pd.Series | None:
     """The run whose recorded episode Fig. 3 and the animation show: MADDPG's lowest training
-    seed, else another learned method, else the first run with a trajectory."""
+    seed, else another learned method's (a variant's), else the first run with a trajectory."""
     d = group.done
     d = d[d["path"].map(lambda p: (Path(p) / rf.TRAJECTORY).is_file())]
     if d.empty:
@@ -158,4 +158,7 @@ def trajectory_run(group: Group, prefer: tuple[str, ...] = ("maddpg", "matd3", "
         sub = d[d["method"] == m]
         if len(sub):
             return sub.sort_values("seed").iloc[0]
+    learned = d[d["kind"] == "learned"]
+    if len(learned):
+        return learned.sort_values(["method", "seed"]).iloc[0]
     return d.iloc[0]
