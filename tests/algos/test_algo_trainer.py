@@ -183,15 +183,18 @@ def test_zero_episodes_evaluates_and_saves_the_initial_networks(tmp_path: Path,
 
 
 def test_short_runs_are_honest(tmp_path: Path, env_cfg: EnvConfig) -> None:
-    """Episodes run in whole rounds of num_envs, and a run with no update says so."""
+    """Episodes run in whole rounds of num_envs, which the trainer says, and a run with no
+    update says so; the configuration (and so the run identity) keeps what was asked."""
     from mcec.algos.config import TrainConfig
 
-    assert TrainConfig(episodes=2, num_envs=8).episodes == 8
-    assert TrainConfig(episodes=9, num_envs=4).episodes == 12
-    assert TrainConfig(episodes=0).episodes == 0 and TrainConfig(episodes=16).episodes == 16
+    assert TrainConfig(episodes=2, num_envs=8).played_episodes == 8
+    assert TrainConfig(episodes=9, num_envs=4).played_episodes == 12
+    assert TrainConfig(episodes=0).played_episodes == 0
+    assert TrainConfig(episodes=2, num_envs=8).episodes == 2
     cfg = tiny_cfg(episodes=1, num_envs=2, warmup_steps=1000, eval_interval=0,
                    checkpoint_interval=0)
-    trainer = Trainer(cfg, bssn_factory(env_cfg), tmp_path / "run", env_cfg)
+    with pytest.warns(UserWarning, match="plays 2 episodes"):
+        trainer = Trainer(cfg, bssn_factory(env_cfg), tmp_path / "run", env_cfg)
     with pytest.warns(RuntimeWarning, match="no update ran"):
         trainer.train()
     assert trainer.episodes == 2 and trainer.updates == 0

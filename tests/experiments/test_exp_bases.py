@@ -80,12 +80,12 @@ def test_a_chain_of_bases_and_a_relative_preset_of_the_base(tmp_path: Path) -> N
     tiny = {**yaml.safe_load(TINY.read_text()), "preset": "my-preset.yaml"}
     _write(tmp_path / "lib" / "a.yaml", tiny)
     _write(tmp_path / "lib" / "b.yaml", {"base": "a.yaml", "name": "b",
-                                          "train": {"episodes": 6}})
+                                          "train": {"episodes": 5}})
     c = _write(tmp_path / "c.yaml", {"base": "lib/b.yaml", "name": "c", "seeds": [0]})
     learned = [r.run for r in expand(*load_sweep(c)) if r.run.train is not None]
-    assert len(learned) == 2 and {r.train["episodes"] for r in learned} == {6}  # type: ignore[index]
+    assert len(learned) == 2 and {r.train["episodes"] for r in learned} == {5}  # type: ignore[index]
     paper_tiny = _write(tmp_path / "p.yaml", {**tiny, "preset": "paper", "name": "p",
-                                              "train": {**tiny["train"], "episodes": 6},
+                                              "train": {**tiny["train"], "episodes": 5},
                                               "seeds": [0]})
     assert _ids(c) == _ids(paper_tiny)  # the preset was found from lib/, two files up the chain
 

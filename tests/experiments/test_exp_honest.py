@@ -163,7 +163,17 @@ methods: [njnp, edf]
     build_report(out, animation_frames=0)
     md = (out / "report" / "report.md").read_text()
     assert "Pre-registered hypothesis: NJNP keeps more energy than EDF." in md
-    assert "Sweep extended after results existed" in md and "from 2 to 3" in md
+    assert "Sweep changed after results existed" in md and "from 2 to 3" in md
+    # methods added and a hypothesis edited after results are recorded too
+    path.write_text(text.replace("seeds: 2", "seeds: 3").replace("[njnp, edf]", "[njnp, edf, idle]")
+                    .replace("alpha: 0.05", "alpha: 0.1"))
+    spec, d = load_sweep(path)
+    run_sweep(spec, out, SerialBackend(), base_dir=d)
+    last = yaml.safe_load(manifest.read_text())["history"][-1]
+    assert last["methods_added"] == ["idle"] and last["hypothesis_changed"] is True
+    build_report(out, animation_frames=0)
+    md = (out / "report" / "report.md").read_text()
+    assert "methods ['idle'] added" in md and "the hypothesis was edited" in md
     bad = _sweep(tmp_path, text.replace("metric: avg_residual_energy_j", "metric: energy"),
                  "bad.yaml")
     with pytest.raises(ConfigError, match=r"hypothesis\.metric"):

@@ -50,6 +50,7 @@ def test_runs_that_differ_only_in_the_eval_env_share_one_training(write_sweep: A
     del data["train"]["features"]["energy_estimate"]  # and at False
     del data["train"]["network"]["set_actor"]  # and at "shared"
     del data["eval"]["layouts"]  # and at 0
+    del data["pretrained"]  # and at None
     text = json.dumps(data, sort_keys=True, separators=(",", ":"))
     assert alone.digest == hashlib.sha256(text.encode()).hexdigest()[:12]
     # sharing follows from the other runs of the sweep: it must not change a run's identity

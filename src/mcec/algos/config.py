@@ -204,9 +204,10 @@ class TrainConfig(_Frozen):
     )
     batch_size: int = Field(256, gt=0, description="Mini-batch W (Table 1).")
     episodes: int = Field(5000, ge=0, description="Training episodes K (Table 1), counted over "
-                          "all parallel environments, rounded up to whole rounds of num_envs. "
-                          "0 trains nothing: the run evaluates and saves the initial networks, "
-                          "an untrained baseline.")
+                          "all parallel environments; episodes run in whole rounds of num_envs, "
+                          "so a count that is not a multiple plays the next multiple (the "
+                          "trainer warns). 0 trains nothing: the run evaluates and saves the "
+                          "initial networks, an untrained baseline.")
     num_envs: int = Field(8, gt=0, le=4096, description="Parallel environments stepped as a batch.")
     warmup_steps: int = Field(
         5000, ge=0, description="Env steps with uniform random actions before learning starts."
@@ -347,19 +348,6 @@ class TrainConfig(_Frozen):
 
         return flatten(v) if isinstance(v, dict) else v
 
-    @model_validator(mode="before")
-    @classmethod
-    def _whole_rounds(cls, data: Any) -> Any:
-        """Episodes run in rounds of num_envs: a count that is not a multiple is rounded up here,
-        so that the configuration says what runs (episodes=2 with 8 envs trains 8)."""
-        if not isinstance(data, dict):
-            return data
-        episodes, envs = data.get("episodes", 5000), data.get("num_envs", 8)
-        if isinstance(episodes, int) and isinstance(envs, int) and episodes > 0 and envs > 0 \
-                and episodes % envs:
-            data = {**data, "episodes": -(-episodes // envs) * envs}
-        return data
-
     @model_validator(mode="after")
     def _buffer(self) -> TrainConfig:
         if self.network.actor_head == "pointer" and self.features.kind == "raw":
@@ -401,6 +389,11 @@ class TrainConfig(_Frozen):
                 f"(max(batch_size, warmup_steps, num_envs) = {need}); nothing would be learned"
             )
         return self
+
+    @property
+    def played_episodes(self) -> int:
+        """The episodes a run plays: ``episodes`` rounded up to whole rounds of ``num_envs``."""
+        return -(-self.episodes // self.num_envs) * self.num_envs
 
     @property
     def uses_bssn_transforms(self) -> bool:

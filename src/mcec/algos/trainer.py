@@ -109,6 +109,12 @@ class Trainer:
             from mcec.evaluation.seeds import check_train_layout
 
             check_train_layout(env_cfg.scenario.layout, env_cfg.scenario.layout_seed)
+        if cfg.played_episodes != cfg.episodes and _resume_episode is None:
+            import warnings
+
+            warnings.warn(f"episodes={cfg.episodes} is not a multiple of num_envs="
+                          f"{cfg.num_envs}: the run plays {cfg.played_episodes} episodes "
+                          "(whole rounds)", UserWarning, stacklevel=2)
         configure_threads(cfg.torch_threads)
         self.env = make_env(cfg.num_envs)
         self.spec = AgentSpec.of(self.env)
@@ -190,7 +196,7 @@ class Trainer:
 
         cfg = self.cfg
         t0, wall0 = time.perf_counter(), self.wall_s
-        bar = tqdm(total=cfg.episodes, initial=self.episodes, disable=not self.progress,
+        bar = tqdm(total=cfg.played_episodes, initial=self.episodes, disable=not self.progress,
                    unit="ep", dynamic_ncols=True)
         try:
             while self.episodes < cfg.episodes:

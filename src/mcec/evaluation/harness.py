@@ -144,7 +144,7 @@ def evaluate(
         controller=name,
         params=policy_params(policy),
         episodes=pd.DataFrame(ep_rows).sort_values(["seed", "episode"], ignore_index=True),
-        timeseries=_timeseries_frame(name, ts_parts),
+        timeseries=_timeseries_frame(name, ts_parts).assign(layout=layout),
         wall_s=wall,
         decide_s=decide_s,
         step_s=step_s,
@@ -181,8 +181,9 @@ def evaluate_layouts(
     held-out map of ``layouts`` (layout seeds), every map with the same ``seeds``.
 
     The episodes of all maps are concatenated, tagged by ``layout`` and ``layout_set``. Slot by
-    slot records (``timeseries``) come from the first map played only, so that Figs. 4-6 keep
-    their size. Timings add up.
+    slot records (``timeseries``, with their ``layout``) come from one map only, so that Figs.
+    4-6 keep their size: the first held-out map, or the configuration's own map when none is
+    played. Timings add up.
     """
     from mcec.config import load_env_config
 
@@ -197,10 +198,11 @@ def evaluate_layouts(
     for lay in layouts:
         plays.append(load_env_config(cfg, {"scenario.layout": "fixed",
                                            "scenario.layout_seed": lay}))
+    series = 1 if include_fixed and layouts else 0  # the first held-out map, where there is one
     parts: list[EvalResult] = []
     for k, c in enumerate(plays):
         label = f"{desc or getattr(policy, 'name', 'policy')} layout {k + 1}/{len(plays)}"
-        r = evaluate(policy, c, seeds, episodes, timeseries_episodes if k == 0 else 0,
+        r = evaluate(policy, c, seeds, episodes, timeseries_episodes if k == series else 0,
                      progress=progress, desc=label)
         parts.append(r)
     first = parts[0]
@@ -211,7 +213,7 @@ def evaluate_layouts(
     return EvalResult(
         controller=first.controller, params=first.params,
         episodes=pd.concat([r.episodes for r in parts], ignore_index=True),
-        timeseries=first.timeseries,
+        timeseries=parts[series].timeseries,
         wall_s=sum(r.wall_s for r in parts), decide_s=sum(r.decide_s for r in parts),
         step_s=sum(r.step_s for r in parts), policy_timings=timings, backend=first.backend,
     )

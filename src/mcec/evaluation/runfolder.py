@@ -32,22 +32,32 @@ from mcec.evaluation.stats import summary_table
 from mcec.sim.core import EPISODE_METRICS
 
 
+def _held(episodes: pd.DataFrame) -> tuple[pd.Series, pd.Series]:
+    """(row is on a held-out layout, row's run has held-out rows); runs by ``run_id`` where the
+    frame has one (a report's frame of several runs), else the frame is one run."""
+    held = episodes["layout_set"] == "heldout"
+    if "run_id" in episodes:
+        return held, held.groupby(episodes["run_id"]).transform("any").astype(bool)
+    return held, pd.Series(bool(held.any()), index=episodes.index)
+
+
 def primary_episodes(episodes: pd.DataFrame) -> pd.DataFrame:
-    """The episodes a result is reported on: those of held-out layouts where there are any
-    (``layout_set == 'heldout'``), else all of them (a fixed-layout evaluation)."""
-    if "layout_set" in episodes and (episodes["layout_set"] == "heldout").any():
-        return episodes[episodes["layout_set"] == "heldout"]
-    return episodes
+    """The episodes a result is reported on: per run, those of held-out layouts where it played
+    any (``layout_set == 'heldout'``), else all of its episodes (a fixed-layout evaluation)."""
+    if "layout_set" not in episodes or episodes.empty:
+        return episodes
+    held, has = _held(episodes)
+    return episodes[held | ~has]
 
 
 def fixed_episodes(episodes: pd.DataFrame) -> pd.DataFrame | None:
-    """The episodes on the configuration's own layout when held-out ones exist too, else None."""
-    if "layout_set" not in episodes:
+    """The episodes on the configuration's own layout of the runs that played held-out ones
+    too, else None."""
+    if "layout_set" not in episodes or episodes.empty:
         return None
-    sets = set(episodes["layout_set"])
-    if sets == {"fixed", "heldout"}:
-        return episodes[episodes["layout_set"] == "fixed"]
-    return None
+    held, has = _held(episodes)
+    out = episodes[~held & has]
+    return out if len(out) else None
 
 
 def _keys() -> list[str]:

@@ -27,7 +27,8 @@ from mcec.config import ConfigError, EnvConfig, load_env_config
 from mcec.evaluation.harness import EvalResult, evaluate, policy_params
 from mcec.evaluation.seeds import check_train_layout, check_train_seeds, train_layouts
 
-MINIMIZED = frozenset({"dead_nodes", "collisions", "uav_energy_spent_j"})
+MINIMIZED = frozenset({"dead_nodes", "collisions", "uav_energy_spent_j", "depleted_uavs",
+                       "stranded_uavs", "safety_interventions", "safety_infeasible"})
 """Episode metrics where lower is better; every other metric is maximised."""
 
 TUNED_SUFFIX = "-tuned"

@@ -54,8 +54,9 @@ def spec_of(row: dict[str, Any] | pd.Series) -> dict[str, Any]:
                 "train": train, "train_env": cfg["env"], "eval": {}}
     ev = cfg.get("evaluation", {})
     name = str(row["controller"])
-    return {"method": name, "seed": None, "env": cfg["env"],
-            "controller": ev.get("controllers", {}).get(name),
+    learned = row.get("kind") == "learned"  # a policy evaluated from a checkpoint, untrained here
+    return {"method": name, "seed": 0 if learned else None, "env": cfg["env"],
+            "controller": None if learned else ev.get("controllers", {}).get(name),
             "eval": {"seeds": ev.get("num_seeds"), "episodes": ev.get("episodes_per_seed"),
                      "layouts": len(ev.get("heldout_layouts") or [])}}
 

@@ -138,6 +138,9 @@ def check_methods(spec: SweepSpec, tuned: Collection[str] = ()) -> None:
             hint = f" (did you mean {close[0]!r}?)" if close else ""
             raise ConfigError(f"methods: unknown method {m!r}{hint}; known: {known}")
     for name in spec.controllers:
+        if name in tuned:
+            raise ConfigError(f"controllers.{name}: a tuned heuristic takes its parameters from "
+                              "its tuning file (tuned:); set them on the untuned name instead")
         if name not in spec.methods or name in learned:
             raise ConfigError(f"controllers.{name}: not a heuristic of this sweep's methods")
     for key in spec.grid:

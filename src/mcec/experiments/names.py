@@ -24,7 +24,10 @@ PAPER_NAMES = {"maddpg": "MCEC-MADDPG", "iddpg": "IDDPG"}
 ALGO_NAMES = {"maddpg": "MADDPG", "iddpg": "IDDPG", "matd3": "MATD3"}
 
 OBSERVATION_TAGS = {"observation.global_nodes": "global obs",
-                    "observation.see_teammates": "teammates"}
+                    "observation.see_teammates": "teammates",
+                    "observation.share_memory": "shared memory",
+                    "observation.sensing_radius_m": "sensing radius",
+                    "observation.node_frame": "node frame"}
 
 HYPERPARAMETERS = ("actor_lr", "critic_lr", "gamma", "tau", "batch_size", "buffer_size",
                    "n_step", "utd_ratio", "reward_scale", "action_reg", "grad_clip_norm")
@@ -42,8 +45,9 @@ RESERVED = {_norm(n) for n in PAPER_NAMES.values()}
 def departures(train: Mapping[str, Any], train_env: Mapping[str, Any] | None = None,
                env: Mapping[str, Any] | None = None) -> list[str]:
     """What a training configuration (a TrainConfig dump) changes of the paper's method, as short
-    tags in a fixed order; ``train_env`` and ``env`` (EnvConfig dumps) add a reward changed for
-    training only."""
+    tags in a fixed order. ``env`` (the evaluation EnvConfig dump, with the method's
+    ``env_overrides``) adds observation options that differ from the paper preset's;
+    ``train_env`` with it adds a reward changed for training only and random training maps."""
     from mcec.algos.config import TrainConfig
 
     default = TrainConfig(algo=train.get("algo", "maddpg")).model_dump(mode="json")
@@ -53,6 +57,8 @@ def departures(train: Mapping[str, Any], train_env: Mapping[str, Any] | None = N
         tags.append(str(t["features.kind"]))
         if t.get("network.set_actor", "shared") != "shared":
             tags.append("per-UAV actors")
+    if t.get("network.share_parameters"):
+        tags.append("shared networks")
     if t.get("network.actor_head", "mlp") != "mlp":
         tags.append(str(t["network.actor_head"]))
         if float(t.get("network.pointer_prior", 0.0)) > 0:
@@ -72,12 +78,9 @@ def departures(train: Mapping[str, Any], train_env: Mapping[str, Any] | None = N
     if t.get("critic_input", d.get("critic_input")) != d.get("critic_input") \
             and train.get("algo") != "iddpg":
         tags.append(f"{t['critic_input']} critic")
-    if t.get("features.energy_estimate"):
+    if t.get("features.energy_estimate") and t.get("features.kind", "raw") != "raw":
         tags.append("energy estimate")
-    obs = {k[len("env_overrides."):]: v for k, v in t.items() if k.startswith("env_overrides.")}
-    for key, value in obs.items():
-        if value:
-            tags.append(OBSERVATION_TAGS.get(key, key.removeprefix("observation.")))
+    tags += _observation_tags(t, env)
     if train_env is not None and env is not None:
         a, b = flatten(dict(train_env)), flatten(dict(env))
         changed = sorted(k for k in set(a) | set(b) if k.startswith("reward.")
@@ -86,7 +89,25 @@ def departures(train: Mapping[str, Any], train_env: Mapping[str, Any] | None = N
             tags.append(f"{a['reward.avg_mode']} reward")
         elif changed:
             tags.append("reward")
+        if a.get("scenario.layout") == "random":
+            tags.append("random maps")
     return tags
+
+
+def _observation_tags(t: Mapping[str, Any], env: Mapping[str, Any] | None) -> list[str]:
+    """Observation options that differ from the paper preset's eq. 11 observation: those of the
+    evaluation env (which includes the method's ``env_overrides``), else of ``env_overrides``."""
+    from mcec.config import load_env_config
+
+    paper = load_env_config("paper").model_dump(mode="json")["observation"]
+    if env is not None:
+        seen = dict(dict(env).get("observation") or {})
+    else:
+        seen = {k[len("env_overrides.observation."):]: v for k, v in t.items()
+                if k.startswith("env_overrides.observation.")}
+    keys = [k for k in paper if k in seen and seen[k] != paper[k]]
+    keys += sorted(k for k in seen if k not in paper)
+    return [OBSERVATION_TAGS.get(f"observation.{k}", k) for k in keys]
 
 
 def hyperparameter_changes(train: Mapping[str, Any]) -> dict[str, Any]:
@@ -136,17 +157,19 @@ def heuristic_base(method: str) -> str:
 
 
 def heuristic_name(method: str, params: Mapping[str, Any] | None = None) -> str:
-    """``NJNP``; a tuned one with the parameters that differ from the defaults:
-    ``NJNP tuned (request_threshold=0.97)``."""
+    """``NJNP`` at its defaults; with the parameters that differ from them otherwise:
+    ``NJNP (request_threshold=0.3)``, and a tuned one ``NJNP tuned (request_threshold=0.97)``."""
     base = heuristic_base(method)
     name = HEURISTIC_NAMES.get(base, base)
-    if base == method:
-        return name
-    from mcec.evaluation.harness import policy_params
-    from mcec.policies import make_policy
+    changed = ""
+    if params:
+        from mcec.evaluation.harness import policy_params
+        from mcec.policies import make_policy
 
-    default = policy_params(make_policy(base))
-    changed = ", ".join(f"{k}={v}" for k, v in (params or {}).items() if default.get(k) != v)
+        default = policy_params(make_policy(base))
+        changed = ", ".join(f"{k}={v}" for k, v in params.items() if default.get(k) != v)
+    if base == method:
+        return f"{name} ({changed})" if changed else name
     return f"{name} tuned ({changed or 'defaults'})"
 
 

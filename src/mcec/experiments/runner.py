@@ -256,6 +256,14 @@ def extensions(spec: SweepSpec, out: Path) -> list[dict[str, Any]]:
         was, now = old_eval.get(key, 0 if key == "layouts" else None), getattr(spec.eval, key)
         if was is not None and was != now:
             entry[f"eval_{key}"] = [was, now]
+    new = spec.model_dump(mode="json")
+    old_methods, new_methods = list(old.get("methods") or []), list(spec.methods)
+    if old_methods != new_methods:
+        entry["methods_added"] = [m for m in new_methods if m not in old_methods]
+        entry["methods_removed"] = [m for m in old_methods if m not in new_methods]
+    for key in ("hypothesis", "tuned"):
+        if old.get(key) != new.get(key):
+            entry[f"{key}_changed"] = True
     if entry:
         history.append({"when": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
                         "runs_done_before": len(done), **entry})

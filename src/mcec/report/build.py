@@ -88,7 +88,9 @@ def _group_blocks(group: Group, out: Path, prefix: str, frames: int) -> list[Blo
     first = group.run_yaml(str(done["run_id"].iloc[0]))
     ev = first.get("eval", {})
     banner = budget_banner(group)
-    layouts = (f" on {ev.get('layouts')} held-out node maps (layout seeds 1,000,000 + k, never "
+    ep = group.episodes
+    n_maps = int(ep.loc[ep["layout_set"] == "heldout", "layout"].nunique()) if group.heldout else 0
+    layouts = (f" on {n_maps} held-out node maps (layout seeds 1,000,000 + k, never "
                "trained or tuned on); the configuration's own map beside them" if group.heldout
                else " on the configuration's own node map only")
     blocks: list[Block] = [
@@ -101,6 +103,11 @@ def _group_blocks(group: Group, out: Path, prefix: str, frames: int) -> list[Blo
              f"{first['env']['scenario']['slot_s']} s{layouts}."),
         methods_table(group),
     ]
+    if group.own_map_only:
+        blocks.append(Para("Played on the configuration's own node map only (no held-out maps), "
+                           "so their rows below are on that map: "
+                           + ", ".join(style.label(m, group.labels) for m in group.own_map_only)
+                           + "."))
     diffs = env_differences(first["env"])
     blocks.append(Para("Environment: the paper preset (Table 1)." if not diffs else
                        "Environment: the paper preset except " + "; ".join(diffs) + "."))
@@ -241,8 +248,8 @@ def _config_blocks(root: Path, groups: list[Group], index: pd.DataFrame) -> list
         blocks.append(Code(f"{g.name}: resolved environment", yaml.safe_dump(first["env"],
                                                                              sort_keys=False)))
         lr = g.done[g.done["kind"] == "learned"]
-        if len(lr):
-            tcfg = g.run_yaml(str(lr["run_id"].iloc[0]))
+        tcfg = g.run_yaml(str(lr["run_id"].iloc[0])) if len(lr) else {}
+        if tcfg.get("train"):
             blocks.append(Code(f"{g.name}: training configuration of {lr['run_id'].iloc[0]} "
                                "(the others differ in algo and seed)",
                                yaml.safe_dump(tcfg["train"], sort_keys=False)))

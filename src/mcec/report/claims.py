@@ -26,6 +26,8 @@ def trained_slots(group: Group) -> list[int]:
     out = []
     for run_id in group.done[group.done["kind"] == "learned"]["run_id"]:
         spec = group.run_yaml(str(run_id))
+        if not spec.get("train"):  # a policy evaluated from elsewhere: its budget is unknown here
+            continue
         env = spec.get("train_env") or spec["env"]
         out.append(int(spec["train"]["episodes"]) * int(env["scenario"]["episode_steps"]))
     return out
@@ -74,9 +76,17 @@ def hypothesis_blocks(manifest: dict[str, Any] | None) -> list[Block]:
             if f"eval_{key}" in h:
                 was, now = h[f"eval_{key}"]
                 parts.append(f"evaluation {key} changed from {was} to {now}")
-        blocks.append(Para(f"**Sweep extended after results existed** ({h['when']}, "
+        for key in ("added", "removed"):
+            if h.get(f"methods_{key}"):
+                parts.append(f"methods {h[f'methods_{key}']} {key}")
+        if h.get("hypothesis_changed"):
+            parts.append("the hypothesis was edited")
+        if h.get("tuned_changed"):
+            parts.append("the tuning files changed")
+        blocks.append(Para(f"**Sweep changed after results existed** ({h['when']}, "
                            f"{h['runs_done_before']} runs done before): {'; '.join(parts)}. "
-                           "p-values over the extended seeds are not those of a fixed design."))
+                           "A test over what was added after a look is not that of a fixed "
+                           "design."))
     return blocks
 
 
@@ -89,7 +99,10 @@ def methods_table(group: Group) -> Table:
     for m in style.ordered(done["method"].unique()):
         spec = group.run_yaml(str(done[done["method"] == m]["run_id"].iloc[0]))
         train = spec.get("train")
-        if train is not None:
+        learned = bool((done[done["method"] == m]["kind"] == "learned").any())
+        if learned and not train:
+            what, hyper, budget = "a trained policy (its training folder is not here)", "-", "-"
+        elif train is not None:
             what = method_name(train, spec.get("train_env"), spec.get("env"))
             hyper = ", ".join(f"{k} {v}" for k, v in hyperparameter_changes(train).items())
             budget = f"{train['episodes']} episodes"

@@ -44,6 +44,15 @@ class Group:
         return self
 
     @property
+    def own_map_only(self) -> list[str]:
+        """Methods of a held-out group whose runs played only their own map (an older run)."""
+        if not self.heldout:
+            return []
+        ep = self.episodes
+        has = ep.groupby("method")["layout_set"].apply(lambda s: bool((s == "heldout").any()))
+        return sorted(str(m) for m, h in has.items() if not h)
+
+    @property
     def heldout(self) -> bool:
         """Whether the group's results are on held-out node maps (``episodes``), with the
         configuration's own map beside them (``episodes_fixed``)."""

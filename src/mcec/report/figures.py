@@ -11,6 +11,7 @@ import pandas as pd
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
+from mcec.evaluation.seeds import LAYOUT_TEST_BASE
 from mcec.report import style
 from mcec.report.data import Group, eval_curves, learning_curves
 from mcec.report.stats import band, units
@@ -140,7 +141,21 @@ def _timeseries_figure(group: Group, out_dir: Path, key: str, prefix: str,
         ax.set_title(sub, fontsize=10)
         _legend(ax)
     png, pdf = save(fig, out_dir, prefix + key)
-    return FigureFile(key, title, f"{caption} {BAND_NOTE}", png, pdf)
+    return FigureFile(key, title, f"{caption} {_series_map(group)}{BAND_NOTE}", png, pdf)
+
+
+def _series_map(group: Group) -> str:
+    """Which node map the slot-by-slot series come from, when Table 2 is on held-out maps."""
+    if not group.heldout:
+        return ""
+    ts = group.timeseries
+    if "layout" in ts:
+        maps = sorted({int(x) for x in ts["layout"].dropna()})
+        if maps and all(x >= LAYOUT_TEST_BASE for x in maps):
+            return (f"The series are those of held-out map{'s' if len(maps) > 1 else ''} "
+                    f"{', '.join(f'{x:,}' for x in maps)}, the first one played. ")
+    return ("The series are those of the configuration's own map, while Table 2 is on the "
+            "held-out maps. ")
 
 
 def fig4_energy(group: Group, out_dir: Path, prefix: str = "") -> FigureFile | None:

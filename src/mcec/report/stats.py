@@ -208,10 +208,11 @@ def verdict(diff: float, low: float, high: float, unit: str, other: str,
     """'better than OTHER by X UNIT, 95% CI [a, b]', 'worse than ...', 'not measurably
     different from OTHER (...)' when the interval holds 0, or the difference alone when there
     is no interval (one training seed, or the same difference on every seed)."""
+    u = f" {unit}" if unit else ""
     if math.isnan(low):
-        return f"{diff:+.4g} {unit} against {other}; no interval (one seed, or no spread)"
+        return f"{diff:+.4g}{u} against {other}; no interval (one seed, or no spread)"
     ci = f"95% CI [{low:.4g}, {high:.4g}]"
     if low <= 0.0 <= high:
-        return f"not measurably different from {other} ({diff:+.4g} {unit}, {ci})"
+        return f"not measurably different from {other} ({diff:+.4g}{u}, {ci})"
     better = (diff > 0) == higher_is_better
-    return (f"{'better' if better else 'worse'} than {other} by {abs(diff):.4g} {unit}, {ci}")
+    return f"{'better' if better else 'worse'} than {other} by {abs(diff):.4g}{u}, {ci}"

@@ -94,9 +94,16 @@ COMPARE_NOTE = ("Each pair of learned methods, over their training seeds (each r
 def compare_note(pairs: pd.DataFrame) -> str:
     """:data:`COMPARE_NOTE` with the smallest p the permutation test can give at the seed
     counts of ``pairs`` (2 / C(n_a + n_b, n_a): the two most extreme splits)."""
+    from mcec.report.stats import EXACT_PERMUTATIONS
+
     sizes = sorted({(int(a), int(b)) for a, b in zip(pairs["n_a"], pairs["n_b"], strict=True)})
-    floors = [f"with {a} + {b} seeds p cannot go below {min(1.0, 2 / math.comb(a + b, a)):.2g}"
-              for a, b in sizes if a >= 1 and b >= 1]
+    floors = []
+    for a, b in sizes:
+        if a < 2 or b < 2:  # the test is not run (p is empty)
+            continue
+        splits = math.comb(a + b, a)
+        floor = 2 / splits if splits <= EXACT_PERMUTATIONS else 2 / (9_999 + 1)
+        floors.append(f"with {a} + {b} seeds p cannot go below {min(1.0, floor):.2g}")
     return COMPARE_NOTE + (f" Here, {'; '.join(floors)}." if floors else "")
 
 
@@ -170,7 +177,8 @@ def is_paper_method(method: str, labels: dict[str, str]) -> bool:
 
     if method in PAPER_NAMES:
         return labels.get(method, PAPER_NAMES[method]) == PAPER_NAMES[method]
-    return method in HEURISTIC_NAMES and method in PAPER_TABLE2
+    return method in PAPER_TABLE2 and labels.get(method, HEURISTIC_NAMES.get(method)) == \
+        HEURISTIC_NAMES.get(method)
 
 
 ROUNDING = 1e-9
@@ -227,7 +235,8 @@ PAIRED_NOTE = ("Each learned method against a heuristic on the same held-out epi
                "heuristic's mean over those episodes, then the mean over training seeds with its "
                "95% t-interval (n - 1 df) and a one-sample t test of zero. The heuristic is the "
                "best one on that metric among the tuned heuristics (mcec tune, on training seeds "
-               "and layouts) and, in a second row, among the paper-default ones.")
+               "and layouts) and, in a second row, among the untuned ones (their names give "
+               "any parameter set by hand).")
 
 
 def best_heuristics(group: Group, metric: str) -> list[str]:
@@ -278,6 +287,7 @@ def paired_display(long: pd.DataFrame, labels: dict[str, str] | None = None,
     for r in long.itertuples():
         lab, scale = _metric_info(metrics, str(r.metric))
         unit = lab[lab.rfind("(") + 1:-1] if lab.endswith(")") else ""
+        unit = "points" if unit == "%" else unit  # a difference of rates
         other = style.label(str(r.heuristic), labels)
         rows.append({"Learned": style.label(str(r.learned), labels), "Against": other,
                      "Metric": lab, "Seeds x episodes": f"{r.n_seeds} x {r.n_episodes}",
