@@ -82,13 +82,52 @@ def test_bad_files_are_rejected_naming_the_file(trained: Trainer, tmp_path: Path
     load_checkpoint(good)  # the previous checkpoint stays usable
 
 
-def test_corrupt_newest_checkpoint_blocks_resume_but_older_one_works(trained: Trainer) -> None:
+@pytest.mark.parametrize("damage", ["truncated", "empty"])
+def test_a_bad_newest_checkpoint_falls_back_to_the_newest_valid_one(trained: Trainer,
+                                                                   damage: str) -> None:
     folder = trained.run_dir / "checkpoints"
     older, newest = list_checkpoints(folder)[-2:]
-    newest.write_bytes(newest.read_bytes()[:100])
-    with pytest.raises(CheckpointError, match=newest.name):
+    newest.write_bytes(newest.read_bytes()[:100] if damage == "truncated" else b"")
+    with pytest.raises(CheckpointError, match=newest.name):  # named explicitly: refused
+        Trainer.resume(newest)
+    with pytest.warns(RuntimeWarning, match=f"resuming from {older.name}.*{newest.name}"):
+        again = Trainer.resume(trained.run_dir)
+    assert again.episodes == 2
+    for ckpt in list_checkpoints(folder):  # every checkpoint broken: a clear error
+        ckpt.write_bytes(b"")
+    with pytest.raises(CheckpointError, match="no checkpoint loads"):
         Trainer.resume(trained.run_dir)
-    assert Trainer.resume(older).episodes == 2
+
+
+def test_empty_and_incomplete_checkpoints_raise_checkpoint_errors(tmp_path: Path) -> None:
+    empty = tmp_path / "empty.pt"
+    empty.write_bytes(b"")
+    with pytest.raises(CheckpointError, match=r"empty\.pt: unreadable"):
+        load_checkpoint(empty)
+    hollow = tmp_path / "hollow.pt"
+    save_checkpoint(hollow, {})
+    with pytest.raises(CheckpointError, match=r"hollow\.pt: not a complete mcec checkpoint"):
+        load_checkpoint(hollow, complete=True)
+    with pytest.raises(CheckpointError, match=r"hollow\.pt: not a complete mcec checkpoint"):
+        Trainer.resume(hollow)
+
+
+def test_a_run_killed_before_its_first_checkpoint_starts_again(tmp_path: Path,
+                                                              env_cfg: EnvConfig) -> None:
+    cfg = tiny_cfg(episodes=4, eval_interval=0, checkpoint_interval=0)
+    first = Trainer(cfg, bssn_factory(env_cfg), tmp_path / "run", env_cfg)
+    first.logger.metrics.write([{"episode": 1, "episode_reward": 0.0}])  # a partial log
+    assert not list_checkpoints(tmp_path / "run" / "checkpoints")
+    with pytest.warns(RuntimeWarning, match="starts again from episode 0"):
+        again = Trainer.resume(tmp_path / "run")
+    assert again.episodes == 0 and again.cfg == cfg
+    assert not (tmp_path / "run" / "metrics.csv").exists()
+    again.train()
+    fresh = Trainer(cfg, bssn_factory(env_cfg), tmp_path / "fresh", env_cfg)
+    fresh.train()
+    a = (tmp_path / "run" / "metrics.csv").read_text().splitlines()
+    b = (tmp_path / "fresh" / "metrics.csv").read_text().splitlines()
+    assert len(a) == len(b) == 5  # header + 4 episodes, as a run started fresh
 
 
 def test_spaces_mismatch_is_rejected(trained: Trainer) -> None:

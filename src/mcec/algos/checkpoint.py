@@ -113,9 +113,28 @@ def _fsync_dir(folder: Path) -> None:
         os.close(fd)
 
 
-def load_checkpoint(path: Path, spaces: dict[str, Any] | None = None) -> dict[str, Any]:
+PAYLOAD_KEYS = ("config", "spaces", "learner", "counters")
+"""What every checkpoint payload holds (the trainer's state_dict adds more)."""
+
+
+def newest_valid(folder: Path) -> tuple[Path, dict[str, Any], list[str]]:
+    """The newest checkpoint of ``folder`` that loads, its payload, and one line per newer one
+    that did not (corrupt, truncated, empty); :class:`CheckpointError` when none loads."""
+    skipped: list[str] = []
+    for ckpt in reversed(list_checkpoints(folder)):
+        try:
+            return ckpt, load_checkpoint(ckpt, complete=True), skipped
+        except CheckpointError as exc:
+            skipped.append(str(exc))
+    raise CheckpointError(f"{folder}: no checkpoint loads: " + "; ".join(skipped) if skipped
+                          else f"{folder}: no checkpoint (ckpt-*.pt)")
+
+
+def load_checkpoint(path: Path, spaces: dict[str, Any] | None = None,
+                    complete: bool = False) -> dict[str, Any]:
     """Read and verify a checkpoint; with ``spaces`` (a :func:`space_fingerprint`), also check
-    that it fits that environment. Raises :class:`CheckpointError` naming the file."""
+    that it fits that environment; with ``complete``, that it is a trainer's (it holds
+    :data:`PAYLOAD_KEYS`). Raises :class:`CheckpointError` naming the file."""
     path = Path(path)
     if not path.is_file():
         raise CheckpointError(f"{path}: no such checkpoint file")
@@ -124,8 +143,9 @@ def load_checkpoint(path: Path, spaces: dict[str, Any] | None = None) -> dict[st
     except pickle.UnpicklingError:  # a file of something else; torch's own message is long
         raise CheckpointError(f"not an mcec checkpoint: {path}") from None
     except Exception as exc:
+        first = (str(exc).splitlines() or [""])[0][:200]  # a zero-byte file has an empty message
         raise CheckpointError(f"{path}: unreadable, truncated or not a torch file "
-                              f"({type(exc).__name__}: {str(exc).splitlines()[0][:200]})") from None
+                              f"({type(exc).__name__}{': ' + first if first else ''})") from None
     if not isinstance(outer, dict) or outer.get("magic") != MAGIC:
         raise CheckpointError(f"{path}: not an mcec checkpoint (foreign file: no {MAGIC!r} header)")
     if outer.get("version") != VERSION:
@@ -139,6 +159,9 @@ def load_checkpoint(path: Path, spaces: dict[str, Any] | None = None) -> dict[st
         payload = torch.load(io.BytesIO(raw), map_location="cpu", weights_only=True)
     except Exception as exc:  # pragma: no cover - the hash makes this unlikely
         raise CheckpointError(f"{path}: payload unreadable ({exc})") from None
+    missing = [k for k in PAYLOAD_KEYS if not isinstance(payload, dict) or k not in payload]
+    if complete and missing:
+        raise CheckpointError(f"{path}: not a complete mcec checkpoint (no {', '.join(missing)})")
     if spaces is not None:
         diff = fingerprint_mismatch(payload.get("spaces", {}), spaces)
         if diff:

@@ -111,7 +111,7 @@ def load_policy(path: str | Path, env_cfg: EnvConfig | None = None) -> LearnedPo
     path = run_folder(Path(path))
     best = path / "checkpoints" / BEST
     ckpt = best if path.is_dir() and best.is_file() else resolve_checkpoint(path)
-    payload = load_checkpoint(ckpt)
+    payload = load_checkpoint(ckpt, complete=True)
     stored_env = payload["config"].get("env")
     trained_on = EnvConfig.model_validate(stored_env) if stored_env is not None else None
     cfg = TrainConfig.model_validate(payload["config"]["train"])

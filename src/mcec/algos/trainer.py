@@ -15,7 +15,9 @@ annealing and the update-to-data ratio all use them.
 from __future__ import annotations
 
 import json
+import shutil
 import time
+import warnings
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -31,6 +33,7 @@ from mcec.algos.checkpoint import (
     checkpoint_name,
     list_checkpoints,
     load_checkpoint,
+    newest_valid,
     resolve_checkpoint,
     save_checkpoint,
 )
@@ -110,8 +113,6 @@ class Trainer:
 
             check_train_layout(env_cfg.scenario.layout, env_cfg.scenario.layout_seed)
         if cfg.played_episodes != cfg.episodes and _resume_episode is None:
-            import warnings
-
             warnings.warn(f"episodes={cfg.episodes} is not a multiple of num_envs="
                           f"{cfg.num_envs}: the run plays {cfg.played_episodes} episodes "
                           "(whole rounds)", UserWarning, stacklevel=2)
@@ -165,9 +166,19 @@ class Trainer:
                progress: bool = False) -> Trainer:
         """Continue a run from its newest checkpoint (``path`` a run folder) or from a given
         checkpoint file inside ``RUN/checkpoints``."""
-        ckpt = resolve_checkpoint(Path(path))
-        run_dir = Path(path) if Path(path).is_dir() else ckpt.parent.parent
-        payload = load_checkpoint(ckpt)
+        path = Path(path)
+        folder = path / "checkpoints" if (path / "checkpoints").is_dir() else path
+        if path.is_dir() and not list_checkpoints(folder) and (path / "config.yaml").is_file():
+            return cls._restart(path, make_env, progress)
+        if path.is_dir():
+            ckpt, payload, skipped = newest_valid(folder)
+            for line in skipped:
+                warnings.warn(f"skipped a checkpoint that does not load, resuming from {ckpt.name}:"
+                              f" {line}", RuntimeWarning, stacklevel=2)
+        else:
+            ckpt = resolve_checkpoint(path)
+            payload = load_checkpoint(ckpt, complete=True)
+        run_dir = path if path.is_dir() else ckpt.parent.parent
         cfg = TrainConfig.model_validate(payload["config"]["train"])
         env_data = payload["config"].get("env")
         env_cfg = EnvConfig.model_validate(env_data) if env_data is not None else None
@@ -188,6 +199,26 @@ class Trainer:
             if newer.name > ckpt.name:
                 newer.rename(newer.with_name(f"abandoned-{newer.name}"))
         return trainer
+
+    @classmethod
+    def _restart(cls, run_dir: Path, make_env: EnvFactory | None, progress: bool) -> Trainer:
+        """A run folder without a checkpoint (killed before its first one, or stopped by a
+        failure): start it again from its config.yaml, in the same folder, from episode 0."""
+        data = yaml.safe_load((run_dir / "config.yaml").read_text()) or {}
+        if "train" not in data:
+            raise CheckpointError(f"{run_dir}: config.yaml has no train: section")
+        cfg = TrainConfig.model_validate(data["train"])
+        env_cfg = EnvConfig.model_validate(data["env"]) if data.get("env") else None
+        if make_env is None:
+            if env_cfg is None:
+                raise CheckpointError(f"{run_dir}: trained on a non-BSSN env; pass make_env")
+            make_env = bssn_factory(env_cfg)
+        warnings.warn(f"{run_dir}: no checkpoint; the run starts again from episode 0 with its "
+                      "config.yaml", RuntimeWarning, stacklevel=3)
+        for name in ("metrics.csv", "eval.csv", "summary.json"):
+            (run_dir / name).unlink(missing_ok=True)
+        shutil.rmtree(run_dir / "tb", ignore_errors=True)
+        return cls(cfg, make_env, run_dir, env_cfg, progress)
 
     # ------------------------------------------------------------------ loop
     def train(self) -> dict[str, float]:
@@ -227,8 +258,6 @@ class Trainer:
             self.logger.close()
         self._write_summary()
         if self.updates == 0 and cfg.episodes > 0:
-            import warnings
-
             msg = (f"no update ran: {self.env_steps} env steps of training, and learning starts "
                    f"after warmup_steps = {cfg.warmup_steps}; the policy is the untrained one "
                    "(raise episodes or lower warmup_steps)")
