@@ -53,16 +53,24 @@ class BSSNParallelEnv(ParallelEnv):
         self._actions = np.zeros((1, len(self.possible_agents), ACTION_DIM))
 
     def observation_space(self, agent: str) -> spaces.Box:
-        return self.observation_spaces[agent]
+        return self.observation_spaces[self._known(agent)]
 
     def action_space(self, agent: str) -> spaces.Box:
-        return self.action_spaces[agent]
+        return self.action_spaces[self._known(agent)]
+
+    def _known(self, agent: str) -> str:
+        if agent not in self.observation_spaces:
+            raise KeyError(f"unknown agent {agent!r}; the agents are {self.possible_agents}")
+        return agent
 
     def reset(
         self, seed: int | None = None, options: dict[str, Any] | None = None
     ) -> tuple[dict[str, NDArray[np.float32]], dict[str, dict[str, Any]]]:
         """New episode. ``seed`` re-seeds the environment's generator; without one, the next
         episode of the current generator is drawn (fresh entropy on the very first reset)."""
+        if seed is not None and (isinstance(seed, bool) or not isinstance(seed, (int, np.integer))
+                                 or seed < 0):
+            raise ValueError(f"seed must be a non-negative int or None, got {seed!r}")
         if seed is not None or not self._seeded:
             self._core.seed([seed])
             self._seeded = True
@@ -81,6 +89,9 @@ class BSSNParallelEnv(ParallelEnv):
     ]:
         if not self.agents:
             raise RuntimeError("the episode is over (or reset() was never called); call reset()")
+        if not isinstance(actions, Mapping):
+            raise TypeError(f"actions must be a dict agent -> action of shape ({ACTION_DIM},), "
+                            f"e.g. {{'uav_0': ...}}; got {type(actions).__name__}")
         arr = self._actions
         for j, agent in enumerate(self.agents):
             if agent not in actions:

@@ -46,10 +46,17 @@ def env_seeds(seed: int | Sequence[int] | None, num_envs: int) -> list[int | Non
     """Per-environment seeds: an int s gives s, s+1, ..., a sequence is used as is."""
     if seed is None:
         return [None] * num_envs
+    if isinstance(seed, (bool, float, str, bytes)):
+        raise ValueError(f"seed must be a non-negative int, a sequence of them or None, got "
+                         f"{seed!r}")
     if isinstance(seed, (int, np.integer)):
         if seed < 0:
-            raise ValueError(f"seed must be non-negative, got {seed}")
+            raise ValueError(f"seed must be a non-negative int, got {seed}")
         return [int(seed) + b for b in range(num_envs)]
+    bad = [s for s in seed if isinstance(s, bool) or not isinstance(s, (int, np.integer))
+           or s < 0]
+    if bad:
+        raise ValueError(f"seeds must be non-negative ints, got {bad[:3]}")
     seeds = [int(s) for s in seed]
     if len(seeds) != num_envs:
         raise ValueError(f"expected {num_envs} seeds, got {len(seeds)}")
@@ -64,6 +71,9 @@ class BSSNVecEnv:
     """
 
     def __init__(self, cfg: EnvConfig, num_envs: int) -> None:
+        if isinstance(num_envs, bool) or not isinstance(num_envs, (int, np.integer)) \
+                or num_envs < 1:
+            raise ValueError(f"num_envs must be a positive int, got {num_envs!r}")
         self.cfg = cfg
         self.num_envs = num_envs
         self.core = BatchedCore(cfg, num_envs)
