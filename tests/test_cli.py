@@ -67,3 +67,27 @@ def test_help_texts_are_plain_text(capsys: pytest.CaptureFixture[str]) -> None:
     from mcec.cli import build_parser
 
     assert "(mcec COMMAND --help)" in " ".join(build_parser().format_help().split())
+
+
+@pytest.mark.parametrize("argv", [
+    ["evaluate", "--controller", "njnp", "--seeds", "1"],
+    ["train", "--algo", "maddpg", "--set", "episodes=1"],
+    ["sweep", "tiny"],
+    ["reproduce", "--preset", "smoke"],
+    ["demo"],
+])
+def test_an_unwritable_output_fails_up_front_in_one_line(
+        argv: list[str], tmp_path: Path, capsys: pytest.CaptureFixture[str],
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    import mcec.evaluation.harness
+    from mcec.cli import main
+
+    def forbidden(*args: object, **kwargs: object) -> None:
+        raise AssertionError("the work started before the output folder was checked")
+
+    monkeypatch.setattr(mcec.evaluation.harness, "evaluate", forbidden)
+    blocker = tmp_path / "a-file"
+    blocker.write_text("")
+    assert main([*argv, "--out", str(blocker / "sub")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("mcec: --out: cannot write to") and str(blocker) in err

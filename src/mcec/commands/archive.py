@@ -8,7 +8,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from mcec.commands.common import plain
+from mcec.commands.common import plain, writable
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -24,7 +24,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     from mcec.experiments.archive import archive
 
-    files = archive(args.folder, args.out, args.max_weights_kb * 1000)
+    files = archive(args.folder, writable(args.out), args.max_weights_kb * 1000)
     size = sum(f.stat().st_size for f in files)
     print(f"{len(files)} files, {size / 1e6:.2f} MB, in {args.out}")
     return 0

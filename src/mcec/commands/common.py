@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import argparse
+import os
 import re
+from pathlib import Path
 from typing import Any
 
 from mcec.config import ConfigError, parse_overrides
@@ -16,6 +18,21 @@ def plain(doc: str | None) -> str:
     (``:mod:`mcec.x``` -> ``mcec.x``, double backticks -> none)."""
     text = re.sub(r":[a-z]+:`~?([^`]+)`", r"\1", doc or "")
     return text.replace("``", "")
+
+
+def writable(folder: Path, flag: str = "--out") -> Path:
+    """``folder``, created if missing, after checking that a file can be written in it; a
+    :class:`ConfigError` 'cannot write to DIR: reason' otherwise. Called before the work, so that
+    a bad output folder fails in a second, not after every episode has run."""
+    probe = folder / f".mcec-write-test-{os.getpid()}"
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        probe.write_bytes(b"")
+        probe.unlink()
+    except OSError as exc:
+        reason = exc.strerror or type(exc).__name__
+        raise ConfigError(f"{flag}: cannot write to {folder}: {reason}") from None
+    return folder
 
 
 def add_env_args(p: argparse.ArgumentParser) -> None:

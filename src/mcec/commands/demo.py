@@ -9,7 +9,14 @@ from pathlib import Path
 
 import numpy as np
 
-from mcec.commands.common import add_env_args, controller_kwargs, overrides, plain, split_overrides
+from mcec.commands.common import (
+    add_env_args,
+    controller_kwargs,
+    overrides,
+    plain,
+    split_overrides,
+    writable,
+)
 from mcec.config import ConfigError, load_env_config
 from mcec.envs import make_vec_env
 from mcec.policies import make_policy
@@ -37,6 +44,7 @@ def run(args: argparse.Namespace) -> int:
                           f"{sorted(registered())}")
     if args.seed < 0:
         raise ConfigError(f"--seed must be >= 0, got {args.seed}")
+    writable(args.out)
     env_over, ctl = split_overrides(overrides(args))
     cfg = load_env_config(args.preset, env_over)
     env = make_vec_env(1, cfg)

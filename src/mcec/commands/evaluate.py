@@ -20,6 +20,7 @@ from mcec.commands.common import (
     overrides,
     plain,
     split_overrides,
+    writable,
 )
 from mcec.config import ConfigError
 
@@ -113,6 +114,7 @@ def run(args: argparse.Namespace) -> int:
         except TypeError as exc:  # a controller without a config model got an unknown argument
             raise ConfigError(f"{PREFIX}*: {exc}") from None
         label = args.controller
+    out = writable(args.out or Path("runs") / "evaluate" / label)
     named = [(str(pol.name), pol) for pol in policies]
     if args.tuned is not None:
         wanted = None if args.policy is not None or args.controller == "all" else names
@@ -127,7 +129,6 @@ def run(args: argparse.Namespace) -> int:
         res.episodes["controller"] = name
         res.timeseries["controller"] = name
         results.append(res)
-    out = args.out or Path("runs") / "evaluate" / label
     summary = write_run(out, results, cfg, seeds, args.episodes, settings={
         "preset": str(args.preset), "overrides": env_over, "controller_overrides": ctl,
         "timeseries_episodes": args.timeseries_episodes}, layouts=layouts)

@@ -7,7 +7,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from mcec.commands.common import plain
+from mcec.commands.common import plain, writable
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -29,6 +29,8 @@ def run(args: argparse.Namespace) -> int:
         raise ConfigError(f"{args.folder}: not a folder")
     if args.frames < 0:
         raise ConfigError("--frames must be >= 0")
+    if args.out is not None:
+        writable(args.out)
     path = build_report(args.folder, args.out, animation_frames=args.frames)
     print(f"report: {path} (and report.md, figures, tables in {path.parent})")
     return 0

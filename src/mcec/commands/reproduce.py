@@ -16,7 +16,7 @@ import argparse
 import time
 from pathlib import Path
 
-from mcec.commands.common import plain
+from mcec.commands.common import plain, writable
 from mcec.commands.sweep import add_backend_args, printer, summarize
 
 
@@ -58,7 +58,7 @@ def run(args: argparse.Namespace) -> int:
     if changes:  # re-validate through the model, not model_copy (which does not validate)
         spec = type(spec).model_validate({**spec.model_dump(), **changes})
     label = Path(args.preset).stem + (f"-{Path(args.env).stem}" if args.env else "")
-    out = args.out or Path("runs/reproduce") / label
+    out = writable(args.out or Path("runs/reproduce") / label)
     backend = make_backend(args.backend, args.address, args.workers)
     t0 = time.perf_counter()
     result = run_sweep(spec, out, backend, on_outcome=printer(), base_dir=base)

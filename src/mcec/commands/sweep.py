@@ -13,7 +13,7 @@ import time
 from pathlib import Path
 from typing import Any
 
-from mcec.commands.common import plain
+from mcec.commands.common import plain, writable
 
 
 def add_backend_args(p: argparse.ArgumentParser) -> None:
@@ -74,6 +74,8 @@ def run(args: argparse.Namespace) -> int:
 
     spec, base = load_sweep(sweep_file(args.file))
     out = args.out or Path("runs/sweeps") / spec.name
+    if not args.list:
+        writable(out)
     if args.list:
         for r in expand(spec, base):
             d = out / RUNS_DIR / r.run.run_id

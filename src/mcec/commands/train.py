@@ -14,7 +14,7 @@ import time
 from pathlib import Path
 from typing import Any
 
-from mcec.commands.common import add_env_args, overrides, plain
+from mcec.commands.common import add_env_args, overrides, plain, writable
 from mcec.config import ConfigError
 
 
@@ -85,6 +85,7 @@ def run(args: argparse.Namespace) -> int:
             if (out / "config.yaml").exists():
                 raise ConfigError(f"{out} already holds a run: use --resume {out} or "
                                   "another --out")
+            writable(out)
             trainer = Trainer(train_cfg, bssn_factory(env_cfg), out, env_cfg, progress)
     except CheckpointError as exc:
         print(f"mcec train: {exc}", file=sys.stderr)

@@ -13,7 +13,7 @@ import argparse
 from pathlib import Path
 from typing import Any
 
-from mcec.commands.common import add_env_args, overrides, plain
+from mcec.commands.common import add_env_args, overrides, plain, writable
 from mcec.config import ConfigError
 from mcec.config.loader import parse_value
 
@@ -79,6 +79,10 @@ def run(args: argparse.Namespace) -> int:
             raise ConfigError(f"--controller: unknown controller {args.controller!r}; known: "
                               f"{registered()}")
         names = [args.controller]
+    out = args.out or Path("runs") / "tune" / f"{Path(str(args.preset)).stem}-{args.metric}.yaml"
+    if out.is_dir():
+        raise ConfigError(f"--out: {out} is a folder; name the tuning file (e.g. {out}/t.yaml)")
+    writable(out.parent)
     grid = parse_grid(args.param)
     chosen, table = tune(names, grid, cfg, args.metric, args.seeds, args.layouts,
                          args.episodes, progress=not args.no_progress)
@@ -88,7 +92,6 @@ def run(args: argparse.Namespace) -> int:
         layouts=list(range(args.layouts)) if cfg.scenario.layout == "fixed" else [],
         episodes=args.episodes, grid=grid, controllers=chosen,
         table=table.to_dict(orient="records"))
-    out = args.out or Path("runs") / "tune" / f"{Path(str(args.preset)).stem}-{args.metric}.yaml"
     write_tuning(out, tuning)
     console = Console(width=None if Console().is_terminal else 160)
     t = Table(title=f"tuning {args.metric} ({tuning.direction}) on {args.preset}: "
