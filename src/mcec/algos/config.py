@@ -8,18 +8,23 @@ critics, ``algo="matd3"`` adds twin critics, delayed actor updates and target po
 
 from __future__ import annotations
 
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+from pydantic import BaseModel, ConfigDict, Field, Strict, field_validator, model_validator
 
 Algo = Literal["maddpg", "iddpg", "matd3"]
 CriticInput = Literal["joint-obs", "state"]
 
 
 class _Frozen(BaseModel):
+    # strict, as the env config: "8" or true for an int is an error, not a silent coercion
     model_config = ConfigDict(
-        frozen=True, extra="forbid", allow_inf_nan=False, validate_default=True
+        frozen=True, extra="forbid", allow_inf_nan=False, validate_default=True, strict=True
     )
+
+
+Layers = Annotated[tuple[int, ...], Strict(False)]
+"""Layer widths: YAML and JSON give lists, so the tuple is built from one."""
 
 
 DEFAULT_PRIOR_WEIGHTS = {"dist": -1.0, "energy": -1.0, "team_closer": -1.0}
@@ -29,12 +34,12 @@ DEFAULT_PRIOR_WEIGHTS = {"dist": -1.0, "energy": -1.0, "team_closer": -1.0}
 class NetworkConfig(_Frozen):
     """Actor and critic MLPs (not in the paper; see docs/training.md 'Networks')."""
 
-    actor_hidden: tuple[int, ...] = Field(
+    actor_hidden: Layers = Field(
         (64, 64), description="Hidden widths of each actor mu_j. Two layers of 64 as in the "
         "original MADDPG (Lowe et al. 2017): on 2 CPU cores a 64-wide update is ~3x cheaper than "
         "a 256-wide one, which buys 3x more updates in the same wall time."
     )
-    critic_hidden: tuple[int, ...] = Field(
+    critic_hidden: Layers = Field(
         (64, 64), description="Hidden widths of each critic Q_j (same reasoning)."
     )
     activation: Literal["relu", "tanh", "elu", "leaky_relu"] = Field(
@@ -89,7 +94,7 @@ class NetworkConfig(_Frozen):
         "adds 'charging' (stay on the node being charged until it is full) and weighs energy "
         "8x distance (docs/training-log.md, seventh round)."
     )
-    set_embed: tuple[int, ...] = Field(
+    set_embed: Layers = Field(
         (32,), min_length=1, description="features.kind: set only: widths of the shared "
         "per-node and per-teammate encoders (mcec.algos.set_networks). One layer of 32: a node "
         "token has 11 features, and every update encodes M x batch x N tokens (30,720 for the "
