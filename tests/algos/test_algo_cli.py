@@ -53,3 +53,28 @@ def test_every_training_config_file_resolves(path: Path) -> None:
     train_cfg, env_cfg = resolve_configs(str(path), {}, {})
     assert train_cfg.episodes > 0 and env_cfg.scenario.num_nodes == 40
     assert env_cfg.observation.global_nodes  # both learn on every node's true energy
+
+
+@pytest.mark.parametrize(("setting", "names"), [
+    ("device=foo", "train.device: 'foo' is not a torch device"),
+    ("warmup_controller=nosuch", "train.warmup_controller: unknown controller 'nosuch'"),
+    ("buffer_size=1000000000000", "train.buffer_size: 1,000,000,000,000 transitions need"),
+    ("batch_size=true", "train.batch_size"),
+])
+def test_bad_training_settings_are_one_line_errors(setting: str, names: str, tmp_path: Path,
+                                                   capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["train", "--algo", "maddpg", "--set", setting, "--out",
+                 str(tmp_path / "run")]) == 2
+    err = capsys.readouterr().err
+    assert names in err and "Traceback" not in err
+
+
+def test_cuda_on_a_machine_without_it_is_refused(tmp_path: Path,
+                                                 capsys: pytest.CaptureFixture[str],
+                                                 monkeypatch: pytest.MonkeyPatch) -> None:
+    import torch
+
+    monkeypatch.setattr(torch.cuda, "is_available", lambda: False)  # as on a CPU-only machine
+    assert main(["train", "--algo", "maddpg", "--set", "device=cuda", "--set", "episodes=0",
+                 "--out", str(tmp_path / "run")]) == 2
+    assert "no usable CUDA GPU" in capsys.readouterr().err

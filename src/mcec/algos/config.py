@@ -353,6 +353,27 @@ class TrainConfig(_Frozen):
 
         return flatten(v) if isinstance(v, dict) else v
 
+    @field_validator("device")
+    @classmethod
+    def _device(cls, v: str) -> str:
+        import torch
+
+        try:
+            torch.device(v)
+        except (RuntimeError, ValueError):
+            raise ValueError(f"{v!r} is not a torch device (cpu, cuda, cuda:1, mps, ...)") \
+                from None
+        return v
+
+    @field_validator("warmup_controller")
+    @classmethod
+    def _controller(cls, v: str | None) -> str | None:
+        from mcec.policies import registered
+
+        if v is not None and v not in registered():
+            raise ValueError(f"unknown controller {v!r} (known {sorted(registered())})")
+        return v
+
     @model_validator(mode="after")
     def _buffer(self) -> TrainConfig:
         if self.network.actor_head == "pointer" and self.features.kind == "raw":

@@ -90,6 +90,36 @@ def round_seed(seed: int, round_index: int, num_envs: int) -> int:
     return base
 
 
+def check_device(device: str) -> None:
+    """A :class:`ConfigError` naming ``device`` when this machine cannot train on it."""
+    from mcec.config import ConfigError
+
+    kind = torch.device(device).type  # the syntax was checked by TrainConfig
+    if kind == "cuda" and not torch.cuda.is_available():
+        raise ConfigError(f"train.device: {device!r}, but this machine has no usable CUDA GPU "
+                          "(or PyTorch is a CPU build); use device=cpu")
+    if kind == "mps" and not torch.backends.mps.is_available():
+        raise ConfigError(f"train.device: {device!r} is not available on this machine")
+
+
+def check_buffer_memory(cfg: TrainConfig, spec: AgentSpec, limit: float = 0.8) -> None:
+    """Refuse a replay buffer larger than ``limit`` of this machine's memory, with its size."""
+    import os
+
+    from mcec.config import ConfigError
+
+    per = 4 * (spec.num_agents * (2 * spec.obs_dim + spec.act_dim + 1) + 2 * spec.state_dim + 3)
+    need = float(cfg.buffer_size) * per
+    try:
+        total = float(os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES"))
+    except (ValueError, OSError, AttributeError):  # not a POSIX machine: no check
+        return
+    if need > limit * total:
+        raise ConfigError(f"train.buffer_size: {cfg.buffer_size:,} transitions need about "
+                          f"{need / 1e9:.3g} GB, more than {limit:.0%} of this machine's "
+                          f"{total / 1e9:.3g} GB")
+
+
 class Trainer:
     """MADDPG / IDDPG / MATD3 on a batched multi-agent env; writes a run folder.
 
@@ -117,8 +147,10 @@ class Trainer:
                           f"{cfg.num_envs}: the run plays {cfg.played_episodes} episodes "
                           "(whole rounds)", UserWarning, stacklevel=2)
         configure_threads(cfg.torch_threads)
+        check_device(cfg.device)
         self.env = make_env(cfg.num_envs)
         self.spec = AgentSpec.of(self.env)
+        check_buffer_memory(cfg, self.spec)
         self.spaces = space_fingerprint(self.env)
         steps = getattr(self.env, "episode_steps", None)
         if steps is None and env_cfg is not None:
