@@ -91,3 +91,10 @@ def test_an_unwritable_output_fails_up_front_in_one_line(
     assert main([*argv, "--out", str(blocker / "sub")]) == 2
     err = capsys.readouterr().err.strip()
     assert err.startswith("mcec: --out: cannot write to") and str(blocker) in err
+
+
+def test_evaluation_counts_are_bounded(capsys: pytest.CaptureFixture[str]) -> None:
+    from mcec.cli import main
+
+    assert main(["evaluate", "--controller", "njnp", "--seeds", "1000000000"]) == 2
+    assert "--seeds is at most 100000" in capsys.readouterr().err

@@ -93,6 +93,9 @@ def run(args: argparse.Namespace) -> int:
     if args.seeds < 1 or args.episodes < 1 or args.timeseries_episodes < 0 or args.layouts < 0:
         raise ConfigError("--seeds and --episodes must be >= 1, --timeseries-episodes and "
                           "--layouts >= 0")
+    if args.seeds > 100_000 or args.episodes > 10_000 or args.layouts > 1_000:
+        raise ConfigError("--seeds is at most 100000, --episodes 10000 and --layouts 1000 (the "
+                          "held-out ranges; split a larger evaluation)")
     env_over, ctl = split_overrides(overrides(args))
     cfg = load_env_config(args.preset, env_over)
     seeds = eval_seeds(args.seeds)

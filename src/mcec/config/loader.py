@@ -54,14 +54,14 @@ def resolve_preset(preset: str | Path, kind: str = "") -> Path:
 
 
 def load_yaml(path: Path) -> dict[str, Any]:
-    try:
-        data = yaml.safe_load(path.read_text())
-    except yaml.YAMLError as exc:
-        raise ConfigError(f"{path}: not valid YAML: {exc}") from None
-    if data is None:
-        return {}
-    if not isinstance(data, dict):
-        raise ConfigError(f"{path}: the top level must be a mapping of sections")
+    """A config or preset file: strict YAML (:mod:`mcec.config.yamlio`: duplicate keys, ``1e-3``,
+    non-UTF-8 text and runaway anchors are errors), a mapping of sections, not empty."""
+    from mcec.config.yamlio import load_strict_yaml
+
+    data = load_strict_yaml(Path(path))
+    if not data:
+        raise ConfigError(f"{path}: empty; a config file holds at least one section "
+                          "(scenario:, nodes:, ...)")
     return data
 
 

@@ -23,8 +23,8 @@ from pathlib import Path
 from typing import Any
 
 from mcec.config import ConfigError, flatten
+from mcec.config.yamlio import load_strict_yaml
 from mcec.experiments.spec import TRAIN_MAPPING_FIELDS
-from mcec.experiments.yamlio import load_strict_yaml
 
 _FIELDWISE = ("env", "train_env", "eval")
 _BY_NAME = ("controllers", "learned")

@@ -1,8 +1,10 @@
-"""Strict YAML for sweep files, and small helpers for dotted keys.
+"""Strict YAML for config, preset and sweep files.
 
 PyYAML's ``safe_load`` keeps the last of two duplicate keys and reads ``1e-3`` as a string (YAML
-1.1 wants a dot: ``1.0e-3``). A sweep file is an experiment's record, so both are errors here,
-reported as :class:`mcec.config.ConfigError` with the file and line.
+1.1 wants a dot: ``1.0e-3``). A config or sweep file is an experiment's record, so both are errors
+here, reported as :class:`mcec.config.ConfigError` with the file and line; so are a file that is
+not UTF-8 text and anchors whose expansion passes :data:`MAX_EXPANDED_NODES` (a "billion laughs"
+file would otherwise hang the loader's users).
 """
 
 from __future__ import annotations
@@ -13,7 +15,10 @@ from typing import Any
 
 import yaml
 
-from mcec.config import ConfigError
+from mcec.config.loader import ConfigError
+
+MAX_EXPANDED_NODES = 100_000
+"""Nodes a document may hold once its aliases are expanded; the configs have a few hundred."""
 
 _FLOAT_WITHOUT_DOT = re.compile(r"^[-+]?\d+[eE][-+]?\d+$")
 
@@ -47,16 +52,36 @@ _StrictLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _c
 _StrictLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_SCALAR_TAG, _construct_str)
 
 
+def _expanded(node: yaml.Node, budget: int) -> int:
+    """Nodes under ``node`` with every alias expanded, counted up to just past ``budget``."""
+    count, stack = 0, [node]
+    while stack and count <= budget:
+        n = stack.pop()
+        count += 1
+        if isinstance(n, yaml.SequenceNode):
+            stack.extend(n.value)
+        elif isinstance(n, yaml.MappingNode):
+            for k, v in n.value:
+                stack.extend((k, v))
+    return count
+
+
 def load_strict_yaml(path: Path) -> dict[str, Any]:
     """The top-level mapping of a YAML file; duplicate keys and ``1e-3`` are ConfigErrors."""
     try:
-        text = path.read_text()
+        text = path.read_text(encoding="utf-8")
     except OSError as exc:
         raise ConfigError(f"cannot read {path}: {exc.strerror}") from None
+    except UnicodeDecodeError as exc:
+        raise ConfigError(f"{path}: not UTF-8 text (byte {exc.start})") from None
     loader = _StrictLoader(text)
     loader.name = str(path)
     try:
-        data = loader.get_single_data()
+        node = loader.get_single_node()
+        if node is not None and _expanded(node, MAX_EXPANDED_NODES) > MAX_EXPANDED_NODES:
+            raise ConfigError(f"{path}: its anchors expand past {MAX_EXPANDED_NODES:,} nodes; "
+                              "write the values out")
+        data = loader.construct_document(node) if node is not None else None
     except yaml.YAMLError as exc:
         raise ConfigError(f"{path}: not valid YAML: {exc}") from None
     finally:
