@@ -47,6 +47,33 @@ class SerialBackend:
             yield fn(*task)
 
 
+def die_with_parent(parent: int, poll_s: float = 1.0) -> None:
+    """Pool worker initializer: end this worker when the sweep driver ``parent`` dies (a
+    ``kill -9`` of ``mcec sweep``), instead of finishing its run and starting queued ones next to
+    a rerun. Linux: the kernel's parent-death signal; everywhere: a thread that polls the parent
+    pid."""
+    import signal
+    import sys
+    import threading
+    import time
+
+    if sys.platform.startswith("linux"):
+        import ctypes
+
+        try:
+            libc = ctypes.CDLL(None, use_errno=True)
+            libc.prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG
+        except (OSError, AttributeError):
+            pass
+
+    def watch() -> None:
+        while os.getppid() == parent:
+            time.sleep(poll_s)
+        os._exit(1)
+
+    threading.Thread(target=watch, name="mcec-parent-watchdog", daemon=True).start()
+
+
 class LocalBackend:
     """A ``ProcessPoolExecutor`` with the ``spawn`` context.
 
@@ -68,7 +95,9 @@ class LocalBackend:
         ctx = multiprocessing.get_context("spawn")
         while todo:
             workers = min(self.max_workers, len(todo))
-            with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
+            with ProcessPoolExecutor(max_workers=workers, mp_context=ctx,
+                                     initializer=die_with_parent,
+                                     initargs=(os.getpid(),)) as pool:
                 futures: dict[Future[RunOutcome], int] = {
                     pool.submit(fn, *tasks[i]): i for i in todo}
                 todo = []

@@ -146,12 +146,50 @@ def _policy(run: RunSpec, run_dir: Path, env_cfg: Any) -> Any:
     return make_policy(heuristic_base(run.method), **(run.controller or {}))
 
 
+def _lock(path: Path) -> Any:
+    """An exclusive, non-blocking lock on ``path/.lock`` (the open file; closing it releases the
+    lock), or None when another process holds it: one writer per run folder."""
+    import fcntl
+
+    path.mkdir(parents=True, exist_ok=True)
+    f = open(path / ".lock", "w")  # noqa: SIM115 - held for the run, closed by the caller
+    try:
+        fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        f.close()
+        return None
+    return f
+
+
+def check_training(train_dir: Path) -> None:
+    """Before ``done``: the training log is whole, episodes 1..N once each and in order, N the
+    summary's count (a second writer or a cut write would break it). ValueError otherwise."""
+    import json
+
+    import pandas as pd
+
+    summary = train_dir / "summary.json"
+    metrics = train_dir / "metrics.csv"
+    if not summary.is_file():
+        raise ValueError(f"{train_dir}: no summary.json: the training did not finish")
+    episodes = int(json.loads(summary.read_text())["episodes"])
+    got = (pd.read_csv(metrics)["episode"].tolist()
+           if metrics.is_file() and metrics.stat().st_size > 0 else [])
+    if got != list(range(1, episodes + 1)):
+        raise ValueError(f"{metrics}: episodes are not 1..{episodes} once each in order "
+                         f"({len(got)} rows); the run is redone")
+
+
 def execute_run(run: RunSpec, run_dir: str | Path) -> RunOutcome:
     """Run ``run`` in ``run_dir`` unless it is done already (see the module doc)."""
     path = Path(run_dir)
     if rf.is_done(path):
         return RunOutcome(run.run_id, run.method, run.seed, "skipped")
     t0 = time.perf_counter()
+    lock = _lock(path)
+    if lock is None:
+        return RunOutcome(run.run_id, run.method, run.seed, "failed",
+                          error=f"{path}: another process is writing this run folder")
     try:
         import mcec.sim.core  # noqa: F401  (loads Numba, if installed, before it is configured)
         from mcec.algos.threads import configure_threads
@@ -185,6 +223,8 @@ def execute_run(run: RunSpec, run_dir: str | Path) -> RunOutcome:
         if run.eval.trajectory:
             traj = record_trajectory(_policy(run, path, env_cfg), env_cfg, seeds[0])
             save_trajectory(path / rf.TRAJECTORY, traj)
+        if run.kind == "learned":
+            check_training(path / rf.TRAIN_DIR)
         means = summary.set_index("metric")["mean"]
         metrics = {k: float(means[k]) for k in HEADLINE if k in means}
         wall = time.perf_counter() - t0
@@ -199,6 +239,8 @@ def execute_run(run: RunSpec, run_dir: str | Path) -> RunOutcome:
         (path / rf.ERROR).write_text(traceback.format_exc())
         return RunOutcome(run.run_id, run.method, run.seed, "failed",
                           time.perf_counter() - t0, error=f"{type(exc).__name__}: {exc}")
+    finally:
+        lock.close()  # releases the lock
 
 
 @dataclass
