@@ -165,3 +165,35 @@ def test_weights_that_do_not_fit_the_network_are_rejected_naming_the_file(
         load_policy(bad)
     with pytest.raises(CheckpointError, match=rf"{bad.name}: the actor weights do not fit"):
         Trainer.resume(bad)
+
+
+def test_a_checkpoint_of_another_run_is_refused(trained: Trainer, tmp_path: Path,
+                                                env_cfg: EnvConfig) -> None:
+    other = Trainer(tiny_cfg(episodes=2, eval_interval=0, seed=7), bssn_factory(env_cfg),
+                    tmp_path / "other", env_cfg)
+    other.train()
+    foreign = resolve_checkpoint(other.run_dir)
+    target = trained.run_dir / "checkpoints" / "ckpt-00000099.pt"
+    target.write_bytes(foreign.read_bytes())
+    before = (trained.run_dir / "metrics.csv").read_text()
+    with pytest.raises(CheckpointError, match=r"not this run's checkpoint.*seed"):
+        Trainer.resume(target)
+    assert (trained.run_dir / "metrics.csv").read_text() == before  # nothing was cut
+
+
+def test_a_cut_csv_row_is_dropped_on_resume(trained: Trainer) -> None:
+    metrics = trained.run_dir / "metrics.csv"
+    metrics.write_text(metrics.read_text() + "3\n")  # a row cut by a full disk
+    again = Trainer.resume(trained.run_dir)
+    rows = metrics.read_text().splitlines()
+    assert len(rows) == 1 + again.episodes and rows[-1].split(",")[0] == str(again.episodes)
+
+
+def test_divergence_stops_with_a_message(tmp_path: Path, env_cfg: EnvConfig) -> None:
+    from mcec.algos.trainer import TrainingDiverged
+
+    cfg = tiny_cfg(episodes=8, actor_lr=1e6, critic_lr=1e6, reward_scale=1e300,
+                   checkpoint_interval=2, eval_interval=0)
+    tr = Trainer(cfg, bssn_factory(env_cfg), tmp_path / "run", env_cfg)
+    with pytest.raises(TrainingDiverged, match=r"not finite .*lower the learning rates"):
+        tr.train()

@@ -41,3 +41,12 @@ def test_unknown_agent_and_bad_batch_size(env: mcec.BSSNParallelEnv) -> None:
     for n in ("4", 0, 2.0):
         with pytest.raises(ValueError, match="num_envs must be a positive int"):
             mcec.make_vec_env(n)  # type: ignore[arg-type]
+
+
+def test_complex_actions_are_refused(env: mcec.BSSNParallelEnv) -> None:
+    with pytest.raises(TypeError, match="uav_0 must be real numbers"):
+        env.step({a: np.zeros(3) + 1j for a in env.agents})
+    vec = mcec.make_vec_env(1, "paper", {"scenario.episode_steps": 5})
+    vec.reset(seed=0)
+    with pytest.raises(TypeError, match="real numbers"):
+        vec.step(np.zeros((1, 3, 3), dtype=complex))

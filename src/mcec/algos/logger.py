@@ -15,7 +15,7 @@ EVAL_CSV = "eval.csv"
 
 
 def _truncate_csv(path: Path, max_episode: int) -> None:
-    """Keep the header and the rows whose ``episode`` is at most ``max_episode``."""
+    """Keep the header and the whole rows whose ``episode`` is at most ``max_episode``."""
     if not path.exists():
         return
     with path.open(newline="") as f:
@@ -23,7 +23,16 @@ def _truncate_csv(path: Path, max_episode: int) -> None:
     if not rows:
         return
     col = rows[0].index("episode")
-    kept = [rows[0]] + [r for r in rows[1:] if r and float(r[col]) <= max_episode]
+
+    def whole(r: list[str]) -> bool:  # a row cut short by a crash or a full disk is dropped
+        if len(r) != len(rows[0]):
+            return False
+        try:
+            return float(r[col]) <= max_episode
+        except ValueError:
+            return False
+
+    kept = [rows[0]] + [r for r in rows[1:] if whole(r)]
     tmp = path.with_suffix(".csv.tmp")
     with tmp.open("w", newline="") as f:
         csv.writer(f).writerows(kept)

@@ -90,6 +90,30 @@ def round_seed(seed: int, round_index: int, num_envs: int) -> int:
     return base
 
 
+def check_same_run(run_dir: Path, ckpt: Path, payload: dict[str, Any]) -> None:
+    """A checkpoint dropped into another run's folder would resume silently and cut that run's
+    logs: refuse it when its configuration is not the folder's config.yaml."""
+    from mcec.config import flatten
+
+    cfg_file = run_dir / "config.yaml"
+    if not cfg_file.is_file():
+        return
+    stored = yaml.safe_load(cfg_file.read_text()) or {}
+    theirs = payload.get("config") or {}
+    diff = sorted(k for sec in ("train", "env") for k in
+                  {*flatten(stored.get(sec) or {}), *flatten(theirs.get(sec) or {})}
+                  if flatten(stored.get(sec) or {}).get(k) != flatten(theirs.get(sec) or {}).get(k))
+    if diff:
+        shown = ", ".join(diff[:4]) + (" ..." if len(diff) > 4 else "")
+        raise CheckpointError(f"{ckpt}: not this run's checkpoint: its configuration differs "
+                              f"from {cfg_file} in {shown}")
+
+
+class TrainingDiverged(RuntimeError):
+    """The learner's losses or gradients stopped being finite; nothing after the last checkpoint
+    is saved."""
+
+
 def check_device(device: str) -> None:
     """A :class:`ConfigError` naming ``device`` when this machine cannot train on it."""
     from mcec.config import ConfigError
@@ -211,6 +235,7 @@ class Trainer:
             ckpt = resolve_checkpoint(path)
             payload = load_checkpoint(ckpt, complete=True)
         run_dir = path if path.is_dir() else ckpt.parent.parent
+        check_same_run(run_dir, ckpt, payload)
         cfg = TrainConfig.model_validate(payload["config"]["train"])
         env_data = payload["config"].get("env")
         env_cfg = EnvConfig.model_validate(env_data) if env_data is not None else None
@@ -322,6 +347,8 @@ class Trainer:
                     act = self.guide.act(obs, env)  # type: ignore[arg-type]
                     actions[:guided] = hover_preimage(act[:guided], cfg.hover_deadzone)
             sigma = self.noise.sigma(self.env_steps)
+            if not np.isfinite(actions).all():
+                raise self._diverged("the actor's actions are")
             # The env gets the hover map of the noisy action; the buffer keeps the action itself.
             next_obs, rewards, term, _, infos = env.step(hover_deadzone(actions,
                                                                         cfg.hover_deadzone))
@@ -362,7 +389,17 @@ class Trainer:
         self.rounds += 1
         stats = {k: float("nan") for k in STAT_KEYS}  # fixed CSV columns, NaN before learning
         stats.update({k: float(v) / counts[k] for k, v in sums.items()})
+        bad = sorted(k for k in sums if not np.isfinite(stats[k]))
+        if bad:
+            raise self._diverged(", ".join(bad) + " are")
         return rows, stats
+
+    def _diverged(self, what: str) -> TrainingDiverged:
+        kept = (f"the last checkpoint, after episode {self.last_save_episode}, is kept in "
+                f"{self.run_dir / 'checkpoints'}" if self.last_save_episode >= 0
+                else "no checkpoint had been written")
+        return TrainingDiverged(f"training diverged after {self.episodes} episodes: {what} not "
+                                f"finite (lower the learning rates or the reward scale); {kept}")
 
     def _store(self, step: Step) -> None:
         """Step t into the buffer: as it is, or as the n-step transitions complete at t."""

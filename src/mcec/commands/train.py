@@ -91,7 +91,13 @@ def run(args: argparse.Namespace) -> int:
         print(f"mcec train: {exc}", file=sys.stderr)
         return 2
     print(f"run folder: {trainer.run_dir}")
-    result = trainer.train()
+    from mcec.algos.trainer import TrainingDiverged
+
+    try:
+        result = trainer.train()
+    except TrainingDiverged as exc:
+        print(f"mcec train: {exc}", file=sys.stderr)
+        return 1
     keys = ("survival_rate", "avg_residual_energy_j", "dead_nodes", "episode_reward")
     shown = ", ".join(f"{k} {result[k]:.4g}" for k in keys if k in result)
     print(f"final evaluation on {trainer.cfg.eval_episodes} held-out seeds: {shown}")

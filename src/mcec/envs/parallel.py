@@ -97,6 +97,8 @@ class BSSNParallelEnv(ParallelEnv):
             if agent not in actions:
                 raise ValueError(f"missing action for agent {agent}")
             a = actions[agent]
+            if np.iscomplexobj(a):
+                raise TypeError(f"action of agent {agent} must be real numbers, got complex ones")
             if np.shape(a) != (ACTION_DIM,):
                 raise ValueError(f"action of agent {agent} must have shape ({ACTION_DIM},), "
                                  f"got {np.shape(a)}")

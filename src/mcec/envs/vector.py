@@ -30,6 +30,8 @@ def validate_actions(actions: Any, num_envs: int, num_uavs: int) -> NDArray[np.f
 
     Values outside [-1, 1] are not an error: the core clips them (eq. 12's range).
     """
+    if np.iscomplexobj(actions):
+        raise TypeError("actions must be real numbers, got complex ones")
     arr = np.asarray(actions, dtype=np.float64)
     expected = (num_envs, num_uavs, ACTION_DIM)
     if arr.shape != expected:
