@@ -299,3 +299,16 @@ def test_physically_inconsistent_or_mistyped_values_are_rejected(
 ) -> None:
     with pytest.raises(mcec.ConfigError, match=field.replace(".", r"\.")):
         mcec.load_env_config("paper", override)
+
+
+@pytest.mark.parametrize(("key", "value"), [
+    ("scenario.slot_s", 1e-9), ("scenario.area_size_m", 1e300), ("nodes.speed_max_mps", 1e9),
+])
+def test_physically_absurd_values_are_refused(key: str, value: float) -> None:
+    with pytest.raises(ConfigError, match=rf"\b{re.escape(key)}\b"):
+        load_env_config("paper", {key: value})
+
+
+def test_a_charging_radius_reaching_most_of_the_area_warns() -> None:
+    with pytest.warns(UserWarning, match="charging.radius_m: 999.0 m, above a quarter"):
+        load_env_config("paper", {"charging.radius_m": 999.0})

@@ -85,6 +85,7 @@ def policy_actions(name: str, env: Any, rng: np.random.Generator) -> np.ndarray:
     return np.tile([[-1.0, -1.0, -1.0]], (b, m, 1)) * 5.0
 
 
+@pytest.mark.filterwarnings("ignore:charging.radius_m")  # small areas on purpose
 @settings(
     max_examples=30, deadline=None,
     # make_vec is a factory with no per-example state

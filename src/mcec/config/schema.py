@@ -23,12 +23,14 @@ class _Frozen(BaseModel):
 class ScenarioConfig(_Frozen):
     """The network and the episode (section 5.1, Table 1)."""
 
-    area_size_m: float = Field(1000.0, gt=0, description="Side of the square area (Table 1).")
+    area_size_m: float = Field(1000.0, gt=0, le=100_000,
+                               description="Side of the square area (Table 1); at most 100 km.")
     num_nodes: int = Field(40, gt=0, le=10_000, description="N sensor nodes (section 5.1).")
     num_uavs: int = Field(3, gt=0, le=64, description="M rotary-wing UAVs (Table 1).")
     episode_steps: int = Field(500, gt=0, description="T slots per episode (Table 1).")
     slot_s: float = Field(
-        6.4, gt=0, le=3600, description="Slot length delta_t in s (eq. 6); docs/model.md 'Slot'."
+        6.4, ge=0.01, le=3600, description="Slot length delta_t in s (eq. 6), 10 ms to 1 h; "
+        "docs/model.md 'Slot'."
     )
     layout: Literal["fixed", "random"] = Field(
         "fixed", description="'fixed': one node map for every episode (drawn from layout_seed); "
@@ -77,7 +79,8 @@ class NodeConfig(_Frozen):
         "(docs/model.md 'Mobile nodes')."
     )
     speed_min_mps: float = Field(0.2, ge=0, description="'random_waypoint': slowest speed, m/s.")
-    speed_max_mps: float = Field(1.0, ge=0, description="'random_waypoint': fastest speed, m/s.")
+    speed_max_mps: float = Field(1.0, ge=0, le=50,
+                                 description="'random_waypoint': fastest speed, m/s (at most 50).")
 
     @model_validator(mode="after")
     def _ranges(self) -> NodeConfig:
@@ -373,6 +376,12 @@ class EnvConfig(_Frozen):
         area = self.scenario.area_size_m
         if self.charging.radius_m >= area:
             raise ValueError("charging.radius_m: must be smaller than scenario.area_size_m")
+        if max(self.charging_radii) > area / 4:
+            import warnings
+
+            warnings.warn(f"charging.radius_m: {max(self.charging_radii)} m, above a quarter of "
+                          f"the {area} m area: one spot reaches most nodes (the paper: 10 m in "
+                          "1000 m)", UserWarning, stacklevel=2)
         if self.observation.sensing_radius_m > area * math.sqrt(2.0):
             raise ValueError("observation.sensing_radius_m: exceeds the area's diagonal")
         if self.uav.start_spacing_m * self.scenario.num_uavs > area * math.pi:
