@@ -198,3 +198,29 @@ def test_short_runs_are_honest(tmp_path: Path, env_cfg: EnvConfig) -> None:
     with pytest.warns(RuntimeWarning, match="no update ran"):
         trainer.train()
     assert trainer.episodes == 2 and trainer.updates == 0
+
+
+def test_the_noise_schedule_and_the_update_count(tmp_path: Path, env_cfg: EnvConfig) -> None:
+    """sigma falls linearly from sigma_start to sigma_end over anneal_fraction of the run's env
+    steps and stays there; updates = floor(utd_ratio x the env steps taken since learning
+    started), learning starting once the buffer holds learning_starts transitions."""
+    noise = {"kind": "gaussian", "sigma_start": 0.4, "sigma_end": 0.1, "anneal_fraction": 0.5}
+    cfg = tiny_cfg(episodes=8, num_envs=2, utd_ratio=0.5, warmup_steps=40, batch_size=32,
+                   eval_interval=0, checkpoint_interval=0, noise=noise)
+    tr = Trainer(cfg, bssn_factory(env_cfg), tmp_path / "run", env_cfg)
+    tr.train()
+    total = cfg.episodes * env_cfg.scenario.episode_steps  # 160 env steps over both envs
+    anneal = 0.5 * total
+    with (tmp_path / "run" / "metrics.csv").open() as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) == 8
+    for r in rows:
+        # the row's sigma is that of the last step of its round, at env_steps - num_envs
+        step = int(r["env_steps"]) - cfg.num_envs
+        want = 0.4 + (0.1 - 0.4) * min(1.0, step / anneal)
+        assert float(r["sigma"]) == pytest.approx(want, abs=1e-6), r["episode"]
+    assert float(rows[-1]["sigma"]) == pytest.approx(0.1)
+    steps_per_env = tr.env_steps // cfg.num_envs  # 80
+    first = -(-cfg.learning_starts // cfg.num_envs)  # the step where the buffer holds 40
+    learn_steps = (steps_per_env - first + 1) * cfg.num_envs
+    assert tr.learn_steps == learn_steps and tr.updates == int(0.5 * learn_steps) == 61

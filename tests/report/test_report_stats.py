@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -25,7 +27,12 @@ def test_learned_runs_are_averaged_first_heuristic_episodes_are_units() -> None:
     assert d.loc["njnp", "n"] == 3 and d.loc["njnp", "unit_of"] == "episodes"
     assert d.loc["njnp", "std"] == pytest.approx(np.std([1.0, 2.0, 6.0], ddof=1))
     lo, hi = d.loc["njnp", "ci95_low"], d.loc["njnp", "ci95_high"]
-    assert lo < 3.0 < hi
+    # mean 3, sd sqrt(7), t(0.975, 2 df) = 4.302653: 3 -+ 4.302653 sqrt(7) / sqrt(3)
+    half = 4.302653 * math.sqrt(7.0) / math.sqrt(3.0)
+    assert (lo, hi) == pytest.approx((3.0 - half, 3.0 + half), abs=1e-5)
+    half = 12.706205 * math.sqrt(8.0) / math.sqrt(2.0)  # maddpg: 2 seeds, 1 df, sd sqrt(8)
+    assert (d.loc["maddpg", "ci95_low"], d.loc["maddpg", "ci95_high"]) == pytest.approx(
+        (4.0 - half, 4.0 + half), abs=1e-5)
 
 
 def _frame(groups: dict[str, list[float]], kind: str = "learned") -> pd.DataFrame:

@@ -434,3 +434,20 @@ def test_delta_mode_rewards_the_change_of_mean_energy(scene: Any) -> None:
     _, rew, _, _, _ = sc.step()
     change = (15.0 * DT - 2 * 0.1 * DT) / 2.0
     assert rew[0, 0] == pytest.approx(100.0 * change / CAP, rel=1e-9)
+
+
+def test_the_hover_threshold_is_inclusive_exactly(scene: Any) -> None:
+    # Exact binary numbers: V_max 16 m/s, threshold 0.125 V_max = 2 m/s, 8 s slots, so a UAV
+    # flying 0.125 V_max moves exactly 16 m and its speed equals the threshold: it hovers
+    # ("speed <= threshold"); a speed above it by 2^-30 V_max (a displacement the 500 m
+    # positions still resolve) does not.
+    ov = {"uav.max_speed_mps": 16.0, "charging.hover_speed_fraction": 0.125,
+          "scenario.slot_s": 8.0}
+    sc = scene(overrides=ov).nodes([[C_MID, C_MID]], [100.0], [0.1])
+    sc.uavs([[C_MID - 16.0, C_MID, H]])
+    _, _, _, _, info = sc.step([0.125, 0.0, 0.0])
+    assert sc.state.uav_pos[0, 0, 0] == C_MID
+    assert info["charging_uavs"][0] == 1
+    sc.uavs([[C_MID - 16.0, C_MID, H]])
+    _, _, _, _, info = sc.step([0.125 + 2.0**-30, 0.0, 0.0])
+    assert info["charging_uavs"][0] == 0
