@@ -197,3 +197,33 @@ def test_divergence_stops_with_a_message(tmp_path: Path, env_cfg: EnvConfig) -> 
     tr = Trainer(cfg, bssn_factory(env_cfg), tmp_path / "run", env_cfg)
     with pytest.raises(TrainingDiverged, match=r"not finite .*lower the learning rates"):
         tr.train()
+
+
+@pytest.mark.parametrize("fail", ["fsync", "replace"])
+def test_a_failed_write_keeps_the_previous_checkpoint(tmp_path: Path, fail: str,
+                                                     monkeypatch: pytest.MonkeyPatch) -> None:
+    import os
+
+    path = tmp_path / "ck" / "ckpt-00000001.pt"
+    save_checkpoint(path, {"x": torch.ones(2)})
+    before = path.read_bytes()
+
+    def broken(*args: object, **kwargs: object) -> None:
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(os, fail, broken)
+    with pytest.raises(OSError, match="No space left"):
+        save_checkpoint(path, {"x": torch.zeros(2)})
+    monkeypatch.undo()
+    assert path.read_bytes() == before  # the previous checkpoint, intact
+    assert load_checkpoint(path)["x"].tolist() == [1.0, 1.0]
+    assert sorted(p.name for p in path.parent.iterdir()) == [path.name]  # nothing partial
+
+
+def test_resuming_from_an_older_checkpoint_sets_the_newer_ones_aside(trained: Trainer) -> None:
+    folder = trained.run_dir / "checkpoints"
+    older, newest = list_checkpoints(folder)[-2:]
+    again = Trainer.resume(older)
+    assert again.episodes == 2
+    assert list_checkpoints(folder)[-1] == older
+    assert (folder / f"abandoned-{newest.name}").is_file() and not newest.exists()

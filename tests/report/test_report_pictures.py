@@ -3,6 +3,8 @@ no node was charged."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 
 from mcec.config import load_env_config
@@ -25,3 +27,46 @@ def test_no_text_is_clipped_in_a_frame_with_a_long_title() -> None:
     # the check can fail: a title far wider than the canvas, unwrapped, is reported
     fig.axes[0].set_title("x" * 400)
     assert clipped_texts(fig)
+
+
+def test_fig4_draws_each_methods_mean_and_band(sweep_root: Path, tmp_path: Path) -> None:
+    """Fig. 4's lines are the per-slot means of the table's units (training seeds for a learned
+    method, episodes for a heuristic), and its bands are ±1 std of them."""
+    from matplotlib.collections import PolyCollection
+
+    from mcec.experiments import load_results
+    from mcec.report import style
+    from mcec.report.data import paper_groups
+    from mcec.report.figures import fig4_energy
+    from mcec.report.stats import band, units
+
+    groups = [g for g in paper_groups(sweep_root, load_results(sweep_root)) if g.name == "tiny"]
+    group = groups[0]
+    made = fig4_energy(group, tmp_path)
+    assert made is not None and made.figure is not None
+    ax = made.figure.axes[0]
+    lines = {ln.get_label().split(" (")[0]: ln for ln in ax.get_lines()}
+    bands = [c for c in ax.collections if isinstance(c, PolyCollection)]
+    u = units(group.timeseries, ["avg_residual_energy_j"], keys=["slot"])
+    methods = sorted(u["method"].unique())
+    assert len(methods) == 4 and len(bands) == len(methods)
+    for m in methods:
+        b = band(u[u["method"] == m], "avg_residual_energy_j", "slot")
+        line = lines[style.label(m, group.labels)]
+        np.testing.assert_allclose(line.get_ydata(), b["mean"].to_numpy(), rtol=1e-12)
+    # each band spans mean ± std: at every slot its height is twice the std there
+    from matplotlib.colors import to_rgb
+
+    for m in methods:
+        b = band(u[u["method"] == m], "avg_residual_energy_j", "slot")
+        if not np.isfinite(b["std"]).any():
+            continue
+        poly = next(c for c in bands
+                    if np.allclose(c.get_facecolor()[0][:3], to_rgb(style.colour(m))))
+        v = poly.get_paths()[0].vertices
+        heights = {}
+        for x, y in v:
+            lo, hi = heights.get(round(float(x), 9), (np.inf, -np.inf))
+            heights[round(float(x), 9)] = (min(lo, y), max(hi, y))
+        got = np.array([hi - lo for _, (lo, hi) in sorted(heights.items())])
+        np.testing.assert_allclose(got, 2 * b["std"].to_numpy(), rtol=1e-9, atol=1e-9)

@@ -3,7 +3,7 @@ figure is written as PNG and PDF; bands follow :mod:`mcec.report.stats`."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -29,6 +29,7 @@ class FigureFile:
     caption: str
     png: Path
     pdf: Path
+    figure: Figure | None = field(default=None, repr=False, compare=False)  # what was drawn
 
 
 def save(fig: Figure, out_dir: Path, stem: str) -> tuple[Path, Path]:
@@ -141,7 +142,8 @@ def _timeseries_figure(group: Group, out_dir: Path, key: str, prefix: str,
         ax.set_title(sub, fontsize=10)
         _legend(ax)
     png, pdf = save(fig, out_dir, prefix + key)
-    return FigureFile(key, title, f"{caption} {_series_map(group)}{BAND_NOTE}", png, pdf)
+    return FigureFile(key, title, f"{caption} {_series_map(group)}{BAND_NOTE}", png, pdf,
+                      figure=fig)
 
 
 def _series_map(group: Group) -> str:
