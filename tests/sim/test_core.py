@@ -451,3 +451,24 @@ def test_the_hover_threshold_is_inclusive_exactly(scene: Any) -> None:
     sc.uavs([[C_MID - 16.0, C_MID, H]])
     _, _, _, _, info = sc.step([0.125 + 2.0**-30, 0.0, 0.0])
     assert info["charging_uavs"][0] == 0
+
+
+@pytest.mark.parametrize("harvester", ["linear", "logistic"])
+def test_rayleigh_fading_never_delivers_more_than_is_transmitted(scene: Any,
+                                                                 harvester: str) -> None:
+    # -ln(u) is unbounded: directly over a node (15 W mean) a draw above ~6.7 would deliver more
+    # than the 100 W transmitted. 2,000 draws over 4 nodes: every slot stays within P_t dt.
+    ov = {"charging.fading": "rayleigh", "charging.harvester": harvester}
+    sc = scene(num_uavs=4, num_nodes=4, overrides=ov)
+    xy = [[100.0 + 200.0 * j, 500.0] for j in range(4)]
+    sc.nodes(xy, [100.0] * 4, [0.0] * 4).uavs([[x, y, H] for x, y in xy])
+    peak = 0.0
+    for _ in range(500):
+        _, _, _, _, info = sc.step()
+        per_uav = sc.state.energy[0] - 100.0
+        assert (per_uav >= -1e-9).all() and (per_uav <= PT * DT * (1 + 1e-12)).all()
+        peak = max(peak, float(per_uav.max()))
+        assert info["energy_delivered_j"][0] <= info["energy_transmitted_j"][0] * (1 + 1e-12)
+        sc.nodes(xy, [100.0] * 4, [0.0] * 4)
+    if harvester == "linear":
+        assert peak == pytest.approx(PT * DT)  # the cap was reached: the draws do go that high

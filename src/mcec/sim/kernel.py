@@ -401,6 +401,7 @@ def _charging_power(j: int, near_d: float, ox: float, oy: float, z: float, t: An
             p_r = p_r * (p[P_G_LOS] if u[0] < p_los else p[P_G_NLOS])
     if flags[I_RAYLEIGH]:
         p_r = p_r * -math.log(u[1])
+    p_r = min(p_r, p[P_PT])  # received <= transmitted (see mcec.sim.power.charging_power)
     if flags[I_LOGISTIC]:
         omega = 1.0 / (1.0 + math.exp(p[P_HA] * p[P_HB]))
         psi = p[P_HM] / (1.0 + math.exp(-p[P_HA] * (p_r - p[P_HB])))

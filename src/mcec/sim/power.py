@@ -53,6 +53,9 @@ def charging_power(s: EnvState, cfg: EnvConfig, gain: float, near_d: NDArray[np.
                                                10.0 ** (-eta_nlos / 10.0), draw)
     if cc.fading == "rayleigh" and u is not None:
         p_r = p_r * -np.log(u[..., 1])
+    # Received power cannot exceed the transmitted: the unbounded fading gain -ln(u), or a UAV
+    # a metre above a node, would otherwise create energy.
+    p_r = np.minimum(p_r, cc.transmit_power_w)
     if cc.harvester == "logistic":
         p_r = physics.harvest_logistic(p_r, cc.harvest_saturation_w, cc.harvest_slope_per_w,
                                        cc.harvest_midpoint_w)
