@@ -100,3 +100,32 @@ def test_uavs_landing_on_a_depot_are_exempt(scene: Any) -> None:
     np.testing.assert_allclose(sc.state.uav_pos[0, :, 0], [503.0, 497.0])
     assert info["safety_interventions"][0] == 0 and info["safety_infeasible"][0] == 0
     assert info["collisions"][0] == 0
+
+
+def test_a_jam_toward_one_point_keeps_moving_and_stays_safe() -> None:
+    # 8 UAVs on a 15 m ring (neighbours 11.5 m apart), all commanded to the centre at V_max.
+    # Hovering both UAVs of every pair too close froze the whole swarm for the whole episode;
+    # with priority by index the lowest-index UAV of a jam keeps its step, so the swarm moves.
+    m, centre = 8, np.array([500.0, 500.0])
+    ang = 2 * np.pi * np.arange(m) / m
+    pos = np.zeros((1, m, 3))
+    pos[0, :, :2] = centre + 15.0 * np.column_stack([np.cos(ang), np.sin(ang)])
+    pos[0, :, 2] = 10.0
+    start = np.linalg.norm(pos[0, :, :2] - centre, axis=1)
+    moved = np.zeros(m, dtype=bool)
+    for _ in range(50):
+        to = centre - pos[0, :, :2]
+        dist = np.linalg.norm(to, axis=1, keepdims=True)
+        vel = np.zeros((1, m, 3))
+        vel[0, :, :2] = VMAX * to / np.maximum(dist, 1e-9) * np.minimum(1.0, dist / (VMAX * DT))
+        new, _, infeasible = safety_filter(pos, vel, np.ones((1, m), dtype=bool), D, 0.5, DT,
+                                           1000.0, 10.0, 10.0, VMAX)
+        end = physics.move(pos, new, DT, 1000.0, 10.0, 10.0)
+        moved |= np.linalg.norm(end[0, :, :2] - pos[0, :, :2], axis=1) > 1e-9
+        gaps = [np.linalg.norm(end[0, j, :2] - end[0, k, :2])
+                for j in range(m) for k in range(j + 1, m)]
+        assert min(gaps) > D and infeasible[0] == 0
+        pos = end
+    assert moved.any()
+    now = np.linalg.norm(pos[0, :, :2] - centre, axis=1)
+    assert now.min() < 3.0 < 15.0 <= start.min() + 1e-9  # one UAV got close to the point

@@ -22,9 +22,10 @@ def safety_filter(pos: F, vel: F, active: Bool, d_safe: float, margin: float, dt
     2. ``iterations`` rounds of pairwise projection: a pair closer than ``d_safe + margin`` is
        pushed apart symmetrically along the line between them (their current offset when the
        predictions coincide), then each step is cut back to ``v_max dt`` and the area;
-    3. fallback: while a pair is still within ``d_safe``, both of its UAVs hover (``q = p``). A
-       hovering pair keeps its current distance, so the fallback succeeds whenever the UAVs start
-       the slot apart: it ends after at most M rounds.
+    3. fallback: while a pair is still within ``d_safe``, its higher-index UAV hovers
+       (``q = p``), or its lower-index one when the other already does. A hovering pair keeps
+       its current distance, so the fallback succeeds whenever the UAVs start the slot apart,
+       within M rounds; and the lowest-index UAV of a jam keeps its step (liveness).
 
     Args:
         pos: (B, M, 3) positions; vel: (B, M, 3) commanded velocities (norm <= v_max), m/s;
@@ -63,16 +64,20 @@ def safety_filter(pos: F, vel: F, active: Bool, d_safe: float, margin: float, dt
         q = move(pos, step, 1.0, area_m, z_min, z_max)
     limit = d_safe * d_safe
     for _ in range(m):
-        bad = np.zeros((b, m), dtype=bool)
+        # Priority by index: in a pair still too close, the higher-index UAV that moves yields
+        # (hovers); the lower keeps its step unless it has to yield to a hovering one. At least
+        # one UAV stops each round, so this ends within M rounds, and the lowest-index UAV of a
+        # jam keeps moving: the swarm cannot freeze whole, as hovering both of every pair did.
+        moves = np.abs(q - pos).sum(axis=2) > 0.0
+        yield_ = np.zeros((b, m), dtype=bool)
         for j, k in pairs:
             dx = q[:, j, :2] - q[:, k, :2]
             viol = ((dx * dx).sum(axis=1) <= limit) & active[:, j] & active[:, k]
-            bad[:, j] |= viol
-            bad[:, k] |= viol
-        moving = bad & (np.abs(q - pos).sum(axis=2) > 0.0)
-        if not moving.any():
+            yield_[:, k] |= viol & moves[:, k]
+            yield_[:, j] |= viol & moves[:, j] & ~moves[:, k]
+        if not yield_.any():
             break
-        q[moving] = pos[moving]
+        q[yield_] = pos[yield_]
     infeasible = np.zeros(b, dtype=np.int64)
     for j, k in pairs:
         dx = q[:, j, :2] - q[:, k, :2]
