@@ -25,9 +25,10 @@ def check_same_run(run_dir: Path, ckpt: Path, payload: dict[str, Any]) -> None:
         return
     stored = yaml.safe_load(cfg_file.read_text()) or {}
     theirs = payload.get("config") or {}
-    diff = sorted(k for sec in ("train", "env") for k in
-                  {*flatten(stored.get(sec) or {}), *flatten(theirs.get(sec) or {})}
-                  if flatten(stored.get(sec) or {}).get(k) != flatten(theirs.get(sec) or {}).get(k))
+    diff = []
+    for sec in ("train", "env"):
+        a, b = flatten(stored.get(sec) or {}), flatten(theirs.get(sec) or {})
+        diff += sorted(f"{sec}.{k}" for k in a.keys() | b.keys() if a.get(k) != b.get(k))
     if diff:
         shown = ", ".join(diff[:4]) + (" ..." if len(diff) > 4 else "")
         raise CheckpointError(f"{ckpt}: not this run's checkpoint: its configuration differs "

@@ -11,6 +11,7 @@ rates, gamma, budget) are not part of the name; :func:`hyperparameter_changes` l
 
 from __future__ import annotations
 
+import functools
 import re
 from collections.abc import Mapping
 from typing import Any
@@ -42,16 +43,29 @@ def _norm(name: str) -> str:
 RESERVED = {_norm(n) for n in PAPER_NAMES.values()}
 
 
+@functools.cache
+def _defaults(algo: str) -> dict[str, Any]:
+    """TrainConfig's defaults (Table 1) for ``algo``, as a JSON dump; computed once."""
+    from mcec.algos.config import TrainConfig
+
+    return TrainConfig(algo=algo).model_dump(mode="json")  # type: ignore[arg-type]
+
+
+@functools.cache
+def _paper_observation() -> dict[str, Any]:
+    """The eq. 11 observation options: EnvConfig's defaults, which are the paper preset's."""
+    from mcec.config import EnvConfig
+
+    return dict(EnvConfig().model_dump(mode="json")["observation"])
+
+
 def departures(train: Mapping[str, Any], train_env: Mapping[str, Any] | None = None,
                env: Mapping[str, Any] | None = None) -> list[str]:
     """What a training configuration (a TrainConfig dump) changes of the paper's method, as short
     tags in a fixed order. ``env`` (the evaluation EnvConfig dump, with the method's
     ``env_overrides``) adds observation options that differ from the paper preset's;
     ``train_env`` with it adds a reward changed for training only and random training maps."""
-    from mcec.algos.config import TrainConfig
-
-    default = TrainConfig(algo=train.get("algo", "maddpg")).model_dump(mode="json")
-    t, d = flatten(dict(train)), flatten(default)
+    t, d = flatten(dict(train)), flatten(_defaults(str(train.get("algo", "maddpg"))))
     tags: list[str] = []
     if t.get("features.kind", "raw") != "raw":
         tags.append(str(t["features.kind"]))
@@ -97,9 +111,7 @@ def departures(train: Mapping[str, Any], train_env: Mapping[str, Any] | None = N
 def _observation_tags(t: Mapping[str, Any], env: Mapping[str, Any] | None) -> list[str]:
     """Observation options that differ from the paper preset's eq. 11 observation: those of the
     evaluation env (which includes the method's ``env_overrides``), else of ``env_overrides``."""
-    from mcec.config import load_env_config
-
-    paper = load_env_config("paper").model_dump(mode="json")["observation"]
+    paper = _paper_observation()
     if env is not None:
         seen = dict(dict(env).get("observation") or {})
     else:
@@ -112,9 +124,7 @@ def _observation_tags(t: Mapping[str, Any], env: Mapping[str, Any] | None) -> li
 
 def hyperparameter_changes(train: Mapping[str, Any]) -> dict[str, Any]:
     """Table 1 / optimiser fields that differ from their defaults."""
-    from mcec.algos.config import TrainConfig
-
-    default = TrainConfig(algo=train.get("algo", "maddpg")).model_dump(mode="json")
+    default = _defaults(str(train.get("algo", "maddpg")))
     return {k: train[k] for k in HYPERPARAMETERS if k in train and train[k] != default.get(k)}
 
 

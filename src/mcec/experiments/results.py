@@ -63,7 +63,7 @@ def _label(spec: dict[str, Any]) -> str:
 
     try:
         return run_label(spec)
-    except Exception:  # a run.yaml of another version: its method key is still a name
+    except (KeyError, TypeError, ValueError):  # a run.yaml of another version: use its method
         return str(spec.get("method"))
 
 
@@ -101,8 +101,8 @@ def _with_metrics(row: dict[str, Any]) -> dict[str, Any]:
     df = primary_episodes(all_df)
     fixed = fixed_episodes(all_df)
     row["n_episodes"] = len(df)
-    row["layouts"] = "heldout" if fixed is not None or (
-        "layout_set" in df and (df["layout_set"] == "heldout").any()) else "fixed"
+    row["layouts"] = ("heldout" if "layout_set" in df and (df["layout_set"] == "heldout").any()
+                      else "fixed")
     for m in EPISODE_METRICS:
         if m in df:
             row[m] = float(df[m].mean())
@@ -139,9 +139,9 @@ def load_results(folder: str | Path) -> pd.DataFrame:
     if not rows:  # an evaluate or train folder, or a folder of them (mcec.experiments.adopted)
         from mcec.experiments.adopted import adopt
 
-        dirs = [root] if adopt(root) else sorted(p for p in root.iterdir() if p.is_dir()) \
-            if root.is_dir() else []
-        rows = {f"{d.resolve()}#{r['run_id']}": _with_metrics(r) for d in dirs for r in adopt(d)}
+        found = adopt(root) or [r for d in (sorted(root.iterdir()) if root.is_dir() else [])
+                                if d.is_dir() for r in adopt(d)]
+        rows = {f"{Path(r['path']).resolve()}#{r['run_id']}": _with_metrics(r) for r in found}
     df = pd.DataFrame(list(_memberships(root, rows)))
     if df.empty:
         return pd.DataFrame(columns=["sweep", "run_id", "path", "status", "method", "kind",

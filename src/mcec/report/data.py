@@ -8,6 +8,7 @@ figures instead (:mod:`mcec.report.scaling`).
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -37,8 +38,8 @@ class Group:
         from mcec.evaluation.runfolder import fixed_episodes, primary_episodes
 
         every = load_frames(self.index, "episodes.csv")
-        self.episodes = primary_episodes(every) if len(every) else every
-        fixed = fixed_episodes(every) if len(every) else None
+        self.episodes = primary_episodes(every)
+        fixed = fixed_episodes(every)
         self.episodes_fixed = fixed if fixed is not None else pd.DataFrame()
         self.timeseries = load_frames(self.index, "timeseries.csv")
         return self
@@ -74,7 +75,7 @@ class Group:
 
         return spec_of(row)
 
-    @property
+    @functools.cached_property
     def labels(self) -> dict[str, str]:
         """Method -> the name that says what was run (the index's ``label``)."""
         return labels_of(self.index)
