@@ -52,7 +52,7 @@ uav:
   induced_power_correction: 0.1
   profile_drag_coefficient: 0.012
 depots:
-  positions_m: null
+  positions_m: [[500.0, 500.0]]  # endurance: one depot at the centre (paper: none)
   mode: recharge
   recharge_power_w: 100.0
   swap_time_s: 120.0

@@ -24,11 +24,6 @@ except ImportError:  # a core with a single implementation
     BACKENDS = [None]
 
 
-FAR_DEPOT = [[0.0, 0.0]]
-"""Hand-built scenes put their one depot in a corner, away from the nodes they place, so that
-depot service appears only in the tests about it."""
-
-
 class Scene:
     """One vec environment (B = 1) whose state the test sets by hand."""
 
@@ -101,7 +96,6 @@ def scene(backend: str | None) -> Any:
             "scenario.num_uavs": num_uavs,
             "scenario.num_nodes": num_nodes,
             "nodes.consumption_process": "constant",
-            "depots.positions_m": FAR_DEPOT,
             **(overrides or {}),
         }
         env = use_backend(mcec.make_vec_env(1, overrides=ov), backend)

@@ -134,7 +134,7 @@ def test_spaces_mismatch_is_rejected(trained: Trainer) -> None:
     ckpt = resolve_checkpoint(trained.run_dir)
     other = load_env_config("paper", {"scenario.num_nodes": 30, "scenario.episode_steps": 20})
     env = bssn_factory(other)(1)
-    with pytest.raises(CheckpointError, match=r"obs_shape: checkpoint \[167\], env \[127\]"):
+    with pytest.raises(CheckpointError, match=r"obs_shape: checkpoint \[164\], env \[124\]"):
         load_checkpoint(ckpt, spaces=space_fingerprint(env))
 
 

@@ -48,7 +48,7 @@ def test_spaces_are_cached_and_consistent() -> None:
     for agent in env.possible_agents:
         assert env.observation_space(agent) is env.observation_space(agent)
         assert env.action_space(agent) is env.action_space(agent)
-        assert env.observation_space(agent).shape == (7 + 4 * 40,)
+        assert env.observation_space(agent).shape == (4 + 4 * 40,)  # eq. (11), no depot
         assert env.action_space(agent).shape == (3,)
         assert env.observation_space(agent).dtype == np.float32
     obs, infos = env.reset(seed=0)

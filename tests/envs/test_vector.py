@@ -9,6 +9,7 @@ import pytest
 
 import mcec
 from mcec.sim.core import EPISODE_METRICS, SLOT_METRICS
+from mcec.sim.observation import observation_layout
 
 SHORT = {"scenario.episode_steps": 30, "scenario.layout": "random"}
 # Two nodes with little energy: episodes terminate (all dead) at different slots, or truncate.
@@ -23,11 +24,11 @@ DYING = {
 
 def seek(obs: np.ndarray, env: Any) -> np.ndarray:
     """Fly to the nearest node and hover over it, read from the observation (relative frame)."""
-    n = env.cfg.scenario.num_nodes
     side = env.cfg.scenario.area_size_m
     reach = env.cfg.uav.max_speed_mps * env.cfg.scenario.slot_s
-    dx = obs[..., 7 + 2 * n : 7 + 3 * n].astype(np.float64) * side
-    dy = obs[..., 7 + 3 * n : 7 + 4 * n].astype(np.float64) * side
+    lay = observation_layout(env.cfg)
+    dx = obs[..., lay["node_x"]].astype(np.float64) * side
+    dy = obs[..., lay["node_y"]].astype(np.float64) * side
     j = np.argmin(dx * dx + dy * dy, axis=-1)[..., None]
     out = np.zeros((*obs.shape[:-1], 3))
     out[..., 0] = np.take_along_axis(dx, j, axis=-1)[..., 0] / reach
@@ -283,7 +284,7 @@ def test_infos_carry_the_slot_metrics(make_vec: Any) -> None:
     assert info["final_observation"].shape == obs.shape == (2, 3, env.obs_dim)
     assert info["episode_done"].dtype == np.bool_
     assert rew.shape == (2, 3) and term.shape == trunc.shape == (2,)
-    assert env.single_observation_space.shape == (env.obs_dim,) == (7 + 4 * 40,)
+    assert env.single_observation_space.shape == (env.obs_dim,) == (4 + 4 * 40,)  # no depot
     assert env.single_action_space.shape == (3,)
     assert env.agents == ["uav_0", "uav_1", "uav_2"]
 

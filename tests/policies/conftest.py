@@ -23,8 +23,7 @@ def hand_env(node_xy: Sequence[Sequence[float]], energy: Sequence[float], rate: 
              ) -> BSSNVecEnv:
     """One environment with the given nodes (m, J, J/s) and UAVs (ground positions, m)."""
     ov = {"scenario.num_nodes": len(node_xy), "scenario.num_uavs": len(uav_xy),
-          "nodes.consumption_process": "constant", "depots.positions_m": [[0.0, 0.0]],
-          **(overrides or {})}
+          "nodes.consumption_process": "constant", **(overrides or {})}
     env = mcec.make_vec_env(1, overrides=ov)
     env.reset(seed=0)
     s = env.core.state

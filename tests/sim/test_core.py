@@ -362,10 +362,11 @@ def test_the_area_edge_clamps_positions(scene: Any) -> None:
 
 
 # ----------------------------------------------------------------------------- observation
-def test_observation_layout_eq_11(make_vec: Any) -> None:
+@pytest.mark.parametrize("depot", [False, True], ids=["paper: no depot", "depot in the corner"])
+def test_observation_layout_eq_11(make_vec: Any, depot: bool) -> None:
     # Node 0 under the UAV, node 1 out of sensing range (never seen).
-    env = make_vec(1, {"scenario.num_uavs": 1, "scenario.num_nodes": 2,
-                       "nodes.consumption_process": "constant", "depots.positions_m": [[0, 0]]})
+    ov = {"scenario.num_uavs": 1, "scenario.num_nodes": 2, "nodes.consumption_process": "constant"}
+    env = make_vec(1, {**ov, "depots.positions_m": [[0.0, 0.0]]} if depot else ov)
     env.reset(seed=0)
     s = env.core.state
     s.node_xy[0] = [[C_MID, C_MID], [C_MID + 200.0, C_MID - 100.0]]
@@ -375,25 +376,26 @@ def test_observation_layout_eq_11(make_vec: Any) -> None:
     s.seen_energy[0] = 0.0
     obs, _, _, _, _ = env.step(np.zeros((1, 1, 3)))
     o = obs[0, 0]
-    n = 2
-    assert o.shape == (7 + 4 * n,)
+    n, h = 2, 7 if depot else 4
+    assert o.shape == (h + 4 * n,)
     assert o.dtype == np.float32
     np.testing.assert_allclose(o[0:3], [0.5, 0.5, 1.0], rtol=1e-6)  # x/L, y/L, z/H
     battery = 1.08e6 - (zeng_power(0.0) + PT) * DT
     assert o[3] == pytest.approx(battery / 1.08e6, rel=1e-6)
-    # The scene's depot is in the corner (0, 0): offset (-0.5, -0.5) L, distance L / sqrt 2, which
-    # is half the diagonal.
-    np.testing.assert_allclose(o[4:7], [-0.5, -0.5, 0.5], rtol=1e-6)
+    if depot:
+        # The depot in the corner (0, 0): offset (-0.5, -0.5) L, distance L / sqrt 2, which is
+        # half the diagonal.
+        np.testing.assert_allclose(o[4:7], [-0.5, -0.5, 0.5], rtol=1e-6)
     e0 = 400.0 + 15.0 * DT - 0.1 * DT
-    np.testing.assert_allclose(o[7:9], [e0 / CAP, 0.0], rtol=1e-6)  # seen energy, unseen 0
-    np.testing.assert_allclose(o[9:11], [0.0, 1.0], rtol=1e-6)  # age: now, never
-    np.testing.assert_allclose(o[11:13], [0.0, 0.2], atol=1e-7)  # dx / L
-    np.testing.assert_allclose(o[13:15], [0.0, -0.1], atol=1e-7)  # dy / L
+    np.testing.assert_allclose(o[h:h + 2], [e0 / CAP, 0.0], rtol=1e-6)  # seen energy, unseen 0
+    np.testing.assert_allclose(o[h + 2:h + 4], [0.0, 1.0], rtol=1e-6)  # age: now, never
+    np.testing.assert_allclose(o[h + 4:h + 6], [0.0, 0.2], atol=1e-7)  # dx / L
+    np.testing.assert_allclose(o[h + 6:h + 8], [0.0, -0.1], atol=1e-7)  # dy / L
     # Fly away: the last reading is kept and ages by 1/T per slot.
     for k in range(1, 4):
         obs, _, _, _, _ = env.step(np.array([[[1.0, 0.0, 0.0]]]))
-        assert obs[0, 0, 7] == pytest.approx(e0 / CAP, rel=1e-6)
-        assert obs[0, 0, 9] == pytest.approx(k / 500.0, rel=1e-6)
+        assert obs[0, 0, h] == pytest.approx(e0 / CAP, rel=1e-6)
+        assert obs[0, 0, h + 2] == pytest.approx(k / 500.0, rel=1e-6)
 
 
 def test_slot_metrics_are_reported() -> None:

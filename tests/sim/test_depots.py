@@ -139,3 +139,27 @@ def test_depot_observation_follows_the_uav(scene: Any) -> None:
     obs, _, _, _, _ = sc.step()
     diag = math.hypot(0.2, 0.1) / math.sqrt(2.0)  # distance / the area's diagonal
     np.testing.assert_allclose(obs[0, 0, 4:7], [0.2, 0.1, diag], rtol=1e-6)
+
+
+def test_the_paper_preset_has_no_depot() -> None:
+    from mcec.config import load_env_config
+    from mcec.sim.observation import observation_dim, observation_layout
+
+    cfg = load_env_config("paper")
+    assert cfg.depot_positions == []
+    lay = observation_layout(cfg)
+    assert lay["depot"].start == lay["depot"].stop == 4  # eq. (11): no depot entries
+    assert observation_dim(cfg) == 4 + 4 * 40
+
+
+def test_without_a_depot_the_centre_is_ordinary_airspace(scene: Any) -> None:
+    # Three UAVs stacked at the centre, hovering: every slot is a collision and costs each of
+    # them the hover power (a hidden depot there once made this free and collision-less).
+    sc = scene(num_uavs=3)
+    sc.nodes([[900.0, 900.0]], [400.0], [0.1]).uavs([[500.0, 500.0, H]] * 3)
+    for _ in range(5):
+        _, _, _, _, info = sc.step()
+        assert info["collisions"][0] == 3  # three pairs
+        assert info["uav_energy_spent_j"][0] == pytest.approx(3 * zeng_power(0.0) * DT,
+                                                               rel=1e-12)
+        assert info["depot_energy_j"][0] == 0.0

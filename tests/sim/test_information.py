@@ -1,7 +1,7 @@
 """Information models (docs/model.md 'Information models'): what each one reveals, and when.
 
 Scenes: constant consumption, one UAV parked far from the nodes (sensing radius 10 m), a request
-threshold of 0.5 E_cap = 400 J. Observation columns: energy at 7 + i, age at 7 + N + i.
+threshold of 0.5 E_cap = 400 J. Observation columns (no depot): energy at 4 + i, age at 4 + N + i.
 """
 
 from __future__ import annotations
@@ -39,8 +39,8 @@ def test_a_crossing_is_reported_in_the_same_slot(scene: Any) -> None:
     assert sc.state.seen_step[0, 0, 0] < 0, "404 J -> 400.8 J: still above 400 J"
     obs, _, _, _, _ = sc.step()  # 397.6 J: crosses now
     assert sc.state.seen_step[0, 0, 0] == 2
-    assert obs[0, 0, 7] == pytest.approx(397.6 / CAP, rel=1e-6)
-    assert obs[0, 0, 7 + 2] == 0.0, "reported this slot: age 0"
+    assert obs[0, 0, 4] == pytest.approx(397.6 / CAP, rel=1e-6)
+    assert obs[0, 0, 4 + 2] == 0.0, "reported this slot: age 0"
     assert sc.state.seen_step[0, 0, 1] < 0, "node 1 never reports"
 
 
@@ -53,7 +53,7 @@ def test_a_delayed_report_arrives_later_with_its_age(scene: Any) -> None:
     obs, _, _, _, _ = sc.step()
     assert sc.state.seen_step[0, 0, 0] == 1
     assert sc.state.seen_energy[0, 0, 0] == pytest.approx(398.8)
-    assert obs[0, 0, 8] == pytest.approx(3 / 500, rel=1e-6)
+    assert obs[0, 0, 5] == pytest.approx(3 / 500, rel=1e-6)
 
 
 def test_lost_reports_are_about_the_loss_rate(scene: Any) -> None:

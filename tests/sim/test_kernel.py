@@ -20,7 +20,8 @@ VARIANTS = {
     "depots: swap, two stations": {"depots.mode": "swap", "depots.swap_time_s": 20.0,
                                    "depots.positions_m": [[500.0, 500.0], [100.0, 900.0]],
                                    "depots.radius_m": 400.0, "uav.battery_j": 30000.0},
-    "depots: recharge, wide radius": {"depots.radius_m": 600.0, "uav.battery_j": 20000.0,
+    "depots: recharge, wide radius": {"depots.positions_m": [[500.0, 500.0]],
+                                      "depots.radius_m": 600.0, "uav.battery_j": 20000.0,
                                       "depots.recharge_power_w": 150.0},
     "multi-objective reward": {"reward.min_weight": 2.0, "reward.fairness_weight": 0.5,
                                "reward.throughput_weight": 1.5, "reward.lifetime_weight": 0.25},
@@ -133,6 +134,8 @@ def test_backend_resolution() -> None:
 
 
 def test_kernel_head_matches_the_observation_layout() -> None:
-    from mcec.sim.observation import HEAD
+    from mcec.sim.observation import head_dim
 
-    assert kernel.H == HEAD
+    paper = load_env_config("paper")
+    depot = load_env_config("paper", {"depots.positions_m": [[500.0, 500.0]]})
+    assert (head_dim(paper), head_dim(depot)) == (kernel.HEAD_BASE, kernel.HEAD_DEPOT)

@@ -43,7 +43,7 @@ def test_mobile_nodes_stay_in_the_area_and_move_at_their_speed(make_vec: Any) ->
         moved += float(step.sum())
         prev = xy.copy()
         # The observation's node offsets follow the moving nodes.
-        dx = obs[..., 7 + 2 * 40: 7 + 3 * 40].astype(np.float64) * 1000.0
+        dx = obs[..., 4 + 2 * 40: 4 + 3 * 40].astype(np.float64) * 1000.0
         want = xy[:, None, :, 0] - env.core.state.uav_pos[:, :, None, 0]
         np.testing.assert_allclose(dx, want, atol=1e-3)
     assert moved > 0.5 * DT * 200 * 80  # every node keeps walking (>= 0.5 m/s, no pause)

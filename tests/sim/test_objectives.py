@@ -35,8 +35,7 @@ def test_lifetime_and_throughput_terms_stop_with_deaths(scene: Any) -> None:
 
 def test_network_lifetime_is_the_time_to_the_first_death(make_vec: Any) -> None:
     env = make_vec(1, {"scenario.num_nodes": 2, "scenario.num_uavs": 1,
-                       "scenario.episode_steps": 10, "nodes.consumption_process": "constant",
-                       "depots.positions_m": [[0.0, 0.0]]})
+                       "scenario.episode_steps": 10, "nodes.consumption_process": "constant"})
     env.reset(seed=0)
     s = env.core.state
     s.energy[0] = [0.5 * DT * 3.5, 700.0]  # dies in slot 4

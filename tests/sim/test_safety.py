@@ -12,7 +12,7 @@ from mcec.sim import physics
 from mcec.sim.safety import safety_filter
 
 DT, VMAX, D = 6.4, 15.0, 10.0
-SHIELD = {"safety.filter": True, "depots.positions_m": [[0.0, 0.0]]}
+SHIELD = {"safety.filter": True}
 
 
 def test_head_on_pair_is_pushed_apart_symmetrically() -> None:
@@ -70,7 +70,7 @@ def test_separated_uavs_never_collide_with_the_filter(make_vec: Any, policy: str
 
 def test_without_the_filter_the_same_commands_collide(make_vec: Any) -> None:
     ov = {"scenario.num_uavs": 5, "scenario.area_size_m": 150.0, "scenario.episode_steps": 20,
-          "uav.start_spacing_m": 12.0, "depots.positions_m": [[0.0, 0.0]]}
+          "uav.start_spacing_m": 12.0}
     env = make_vec(1, ov)
     env.reset(seed=0)
     hits = 0

@@ -203,7 +203,8 @@ class NodeFeatures(nn.Module):
     def set_view(self, obs: Tensor) -> tuple[Tensor, Tensor, Tensor]:
         """The observation as sets, for :mod:`mcec.algos.set_networks`: (..., obs_dim) ->
 
-        - own entries (..., 7): position, battery and nearest depot, as observed;
+        - own entries (..., 7): position, battery and nearest depot, as observed (the depot
+          entries 0 where the env has no depot, so one network serves both);
         - nodes (..., N, 11): :data:`SET_NODE_FEATURES` per node, in observation order;
         - teammates (..., M - 1, 4): :data:`TEAM_FEATURES`, (..., 0, 4) without
           ``see_teammates``.
@@ -228,7 +229,10 @@ class NodeFeatures(nn.Module):
         nodes = torch.cat([rows, dead[..., None], td[..., None], closer[..., None],
                            charging[..., None]], dim=-1)
         mates = torch.cat([team, (team * self.fine).clamp(-1.0, 1.0)], dim=-1)
-        return obs[..., : self.head], nodes, mates.reshape(*lead, -1, len(TEAM_FEATURES))
+        own = obs[..., : self.head]
+        if self.head < 7:
+            own = torch.cat([own, own.new_zeros(*lead, 7 - self.head)], dim=-1)
+        return own, nodes, mates.reshape(*lead, -1, len(TEAM_FEATURES))
 
     def reach_rows(self, features: Tensor) -> Tensor:
         """(..., out_dim) features -> (..., K, 2): the reach commands of the K listed rows

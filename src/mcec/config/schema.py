@@ -235,8 +235,8 @@ class DepotConfig(_Frozen):
     'Depots'). A UAV is docked while it hovers within ``radius_m`` of a depot."""
 
     positions_m: list[list[float]] | None = Field(
-        None, description="Depot ground positions [[x, y], ...] in m; null: one depot at the "
-        "centre of the area (where the UAVs start)."
+        None, description="Depot ground positions [[x, y], ...] in m; null: no depot (the "
+        "paper's system has none)."
     )
     mode: Literal["recharge", "swap"] = Field(
         "recharge", description="'recharge': a docked UAV gains recharge_power_w; 'swap': its "
@@ -257,7 +257,7 @@ class DepotConfig(_Frozen):
     def _positions(self) -> DepotConfig:
         if self.positions_m is not None:
             if not self.positions_m:
-                raise ValueError("positions_m: give at least one depot, or null for the centre")
+                raise ValueError("positions_m: give at least one depot, or null for none")
             for k, xy in enumerate(self.positions_m):
                 if len(xy) != 2:
                     raise ValueError(f"positions_m: depot {k} must be [x, y], got {xy}")
@@ -435,10 +435,9 @@ class EnvConfig(_Frozen):
 
     @property
     def depot_positions(self) -> list[tuple[float, float]]:
-        """Depot ground positions in m (the centre when none are configured)."""
+        """Depot ground positions in m; empty when none are configured."""
         if self.depots.positions_m is None:
-            c = self.scenario.area_size_m / 2.0
-            return [(c, c)]
+            return []
         return [(float(x), float(y)) for x, y in self.depots.positions_m]
 
     @property

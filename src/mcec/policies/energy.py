@@ -55,8 +55,14 @@ def reserve_j(cfg: EnvConfig, fraction: float) -> float:
 
 
 def depot_distance(xy: F, cfg: EnvConfig) -> tuple[F, F]:
-    """Nearest-depot ground position (…, 2) and distance (…) for points ``xy`` (…, 2 or 3)."""
-    depots = np.array(cfg.depot_positions, dtype=np.float64)
+    """Nearest-depot ground position (…, 2) and distance (…) for points ``xy`` (…, 2 or 3).
+
+    With no depot there is nowhere to return to: the point itself at distance 0, so a budget
+    prices no return flight and a UAV low on battery stops where it is.
+    """
+    if not cfg.depot_positions:
+        return np.array(xy[..., :2], dtype=np.float64), np.zeros(xy.shape[:-1])
+    depots = np.array(cfg.depot_positions, dtype=np.float64).reshape(-1, 2)
     dx, dy, d = physics.nearest_depot(xy, depots)
     goal = np.stack([xy[..., 0] + dx, xy[..., 1] + dy], axis=-1)
     return goal, d

@@ -143,7 +143,7 @@ class BatchedCore:
         self._z_lo = uc.altitude_m if self._fixed_alt else uc.min_altitude_m
         self._z_hi = uc.altitude_m if self._fixed_alt else uc.max_altitude_m
         self._gain = cc.gain(cfg.hover_reference_distance_m)
-        self._depots = np.array(cfg.depot_positions, dtype=np.float64)  # (K, 2)
+        self._depots = np.array(cfg.depot_positions, dtype=np.float64).reshape(-1, 2)  # (K, 2)
         self._swap_slots = max(1, math.ceil(cfg.depots.swap_time_s / sc.slot_s - 1e-9))
         self._vmax = np.array(cfg.uav_speeds)  # (M,)
         self._hover_speed = cc.hover_speed_fraction * self._vmax  # (M,)

@@ -46,7 +46,10 @@ MOBILITY_SALT = 0x5851F42D4C957F2D
 PROCESS_CODE = {"ou": 0, "constant": 1, "iid": 2, "bursty": 3}
 # Columns of the metrics output, in SLOT_METRICS order.
 NUM_METRICS = 14
-H = 7  # observation entries before the node block (mcec.sim.observation.HEAD)
+# Observation entries before the node block (mcec.sim.observation.head_dim): own position and
+# battery, then the nearest depot's offset and distance only where depots exist.
+HEAD_BASE = 4
+HEAD_DEPOT = 7
 
 
 def _mix64(x: Any) -> Any:
@@ -342,15 +345,17 @@ def _step_range(
         metrics[b, 12] = added_sum
         metrics[b, 13] = stranded
         # -- observation (eq. 11); layout of mcec.sim.observation.observation_dim
+        H = HEAD_DEPOT if depots.shape[0] > 0 else HEAD_BASE
         for j in range(m):
             jm = 0 if flags[I_SHARED] else j
             obs[b, j, 0] = uav_pos[b, j, 0] * p[P_INV_L]
             obs[b, j, 1] = uav_pos[b, j, 1] * p[P_INV_L]
             obs[b, j, 2] = uav_pos[b, j, 2] * p[P_INV_Z]
             obs[b, j, 3] = battery[b, j] * p[P_INV_BATT]
-            obs[b, j, 4] = dep_dx[j] * p[P_INV_L]
-            obs[b, j, 5] = dep_dy[j] * p[P_INV_L]
-            obs[b, j, 6] = dep_d[j] * (p[P_INV_L] * 0.7071067811865476)
+            if H == HEAD_DEPOT:
+                obs[b, j, 4] = dep_dx[j] * p[P_INV_L]
+                obs[b, j, 5] = dep_dy[j] * p[P_INV_L]
+                obs[b, j, 6] = dep_d[j] * (p[P_INV_L] * 0.7071067811865476)
             for i in range(n):
                 if flags[I_GLOBAL]:
                     obs[b, j, H + i] = energy[b, i] * (1.0 / p[P_CAP])

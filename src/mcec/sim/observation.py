@@ -11,27 +11,33 @@ from mcec.sim.state import EnvState
 
 SQRT_HALF = 0.7071067811865476
 """1 / sqrt 2: the depot distance is scaled by the area's diagonal."""
-HEAD = 7
-"""Entries before the node block: own position (3), battery (1), nearest depot (3)."""
+
+
+def head_dim(cfg: EnvConfig) -> int:
+    """Entries before the node block: own position (3), battery (1), then the nearest depot (3)
+    only where depots exist (eq. 11 has none)."""
+    return 7 if cfg.depot_positions else 4
 
 
 def observation_layout(cfg: EnvConfig) -> dict[str, slice]:
-    """Named slices of one UAV's observation vector (see :func:`observation_dim`)."""
-    n = cfg.scenario.num_nodes
+    """Named slices of one UAV's observation vector (see :func:`observation_dim`); ``depot`` is
+    empty when there is no depot."""
+    n, h = cfg.scenario.num_nodes, head_dim(cfg)
     out = {
-        "position": slice(0, 3), "battery": slice(3, 4), "depot": slice(4, 7),
-        "energy": slice(HEAD, HEAD + n), "age": slice(HEAD + n, HEAD + 2 * n),
-        "node_x": slice(HEAD + 2 * n, HEAD + 3 * n), "node_y": slice(HEAD + 3 * n, HEAD + 4 * n),
+        "position": slice(0, 3), "battery": slice(3, 4), "depot": slice(4, h),
+        "energy": slice(h, h + n), "age": slice(h + n, h + 2 * n),
+        "node_x": slice(h + 2 * n, h + 3 * n), "node_y": slice(h + 3 * n, h + 4 * n),
     }
-    out["teammates"] = slice(HEAD + 4 * n, observation_dim(cfg))
+    out["teammates"] = slice(h + 4 * n, observation_dim(cfg))
     return out
 
 
 def observation_dim(cfg: EnvConfig) -> int:
     """Length of one UAV's observation vector.
 
-    Layout: own position (3: x/L, y/L, z/z_max), own battery fraction (1), nearest depot (3:
-    offset depot minus UAV / L as dx, dy, then its horizontal distance / (L sqrt 2)), node
+    Layout: own position (3: x/L, y/L, z/z_max), own battery fraction (1), where depots exist
+    the nearest depot (3: offset depot minus UAV / L as dx, dy, then its horizontal distance /
+    (L sqrt 2)), node
     energies as last sensed / E_cap (N), age of each reading / T, clipped to 1, which also marks
     a node never sensed (N), node map as x then y (2N: offsets node minus UAV / L, or positions
     / L), then with ``see_teammates`` the others' offsets / L as (dx, dy) pairs (2(M-1)).
@@ -39,7 +45,7 @@ def observation_dim(cfg: EnvConfig) -> int:
     """
     n, m = cfg.scenario.num_nodes, cfg.scenario.num_uavs
     extra = 2 * (m - 1) if cfg.observation.see_teammates else 0
-    return HEAD + 4 * n + extra
+    return head_dim(cfg) + 4 * n + extra
 
 
 def state_dim(cfg: EnvConfig) -> int:
@@ -91,12 +97,14 @@ def observe(
     out = np.empty((b, m, observation_dim(cfg)), dtype=np.float32)
     np.multiply(state.uav_pos, np.array((inv_l, inv_l, 1.0 / z_scale(cfg))), out=out[..., 0:3])
     np.multiply(state.battery, 1.0 / cfg.uav.battery_j, out=out[..., 3])
-    if depot is None:
-        depot = nearest_depot(state.uav_pos, np.array(cfg.depot_positions, dtype=np.float64))
-    np.multiply(depot[0], inv_l, out=out[..., 4])
-    np.multiply(depot[1], inv_l, out=out[..., 5])
-    np.multiply(depot[2], inv_l * SQRT_HALF, out=out[..., 6])
-    e_out, age_out = out[..., HEAD : HEAD + n], out[..., HEAD + n : HEAD + 2 * n]
+    h = head_dim(cfg)
+    if h == 7:
+        if depot is None:
+            depot = nearest_depot(state.uav_pos, np.array(cfg.depot_positions, dtype=np.float64))
+        np.multiply(depot[0], inv_l, out=out[..., 4])
+        np.multiply(depot[1], inv_l, out=out[..., 5])
+        np.multiply(depot[2], inv_l * SQRT_HALF, out=out[..., 6])
+    e_out, age_out = out[..., h : h + n], out[..., h + n : h + 2 * n]
     if oc.global_nodes:
         np.multiply(state.energy[:, None, :], 1.0 / cfg.nodes.capacitor_j, out=e_out)
         age_out[...] = 0.0
@@ -105,7 +113,7 @@ def observe(
         np.subtract(state.t[:, None, None], state.seen_step, out=age_out, casting="unsafe")
         np.multiply(age_out, 1.0 / sc.episode_steps, out=age_out)
         np.minimum(age_out, 1.0, out=age_out)
-    x_out, y_out = out[..., HEAD + 2 * n : HEAD + 3 * n], out[..., HEAD + 3 * n : HEAD + 4 * n]
+    x_out, y_out = out[..., h + 2 * n : h + 3 * n], out[..., h + 3 * n : h + 4 * n]
     if oc.node_frame == "relative":
         if dx is None or dy is None:
             dx = state.node_xy[:, None, :, 0] - state.uav_pos[:, :, 0, None]
@@ -119,7 +127,7 @@ def observe(
         xy = state.uav_pos[..., :2]
         off = (xy[:, None, :, :] - xy[:, :, None, :]) * inv_l  # (B, j, k, 2): k relative to j
         keep = ~np.eye(m, dtype=bool)
-        out[..., HEAD + 4 * n :] = off[:, keep].reshape(b, m, 2 * (m - 1))
+        out[..., h + 4 * n :] = off[:, keep].reshape(b, m, 2 * (m - 1))
     return out
 
 

@@ -191,7 +191,11 @@ def nearest_depot(uav_xy: F, depots: F) -> tuple[F, F, F]:
         uav_xy: (B, M, 2 or 3) UAV positions, m; depots: (K, 2) depot ground positions, m.
     Returns:
         (dx, dy, distance), each (B, M): depot minus UAV, m; ties go to the lower depot index.
+        With no depot (K = 0): offsets 0 and distance inf, so nothing is ever docked.
     """
+    if depots.shape[0] == 0:
+        zero = np.zeros(uav_xy.shape[:-1])
+        return zero, zero.copy(), np.full(uav_xy.shape[:-1], np.inf)
     ox = depots[None, None, :, 0] - uav_xy[..., 0, None]  # (B, M, K)
     oy = depots[None, None, :, 1] - uav_xy[..., 1, None]
     d2 = ox * ox + oy * oy

@@ -13,7 +13,8 @@ Energy awareness (``energy_aware``, docs/baselines.md): a UAV takes a node only 
 covers the flight there, the charging job, the flight on to the node's nearest depot and a reserve
 (:mod:`mcec.policies.energy`); a UAV whose battery is down to the flight home plus the reserve
 drops its node and returns to its nearest depot, and stays docked until its battery is back at
-``resume_level``.
+``resume_level``. Without depots (the paper's system) the flight home costs nothing: a UAV
+down to its reserve drops its node and stops where it is.
 """
 
 from __future__ import annotations
