@@ -107,16 +107,18 @@ def test_resume_is_bit_identical(tmp_path: Path, env_cfg: EnvConfig, n_step: int
     straight = Trainer(cfg, bssn_factory(env_cfg), tmp_path / "a", env_cfg)
     straight.train()
 
-    calls = {"n": 0}
+    calls = {"n": 0, "made": 0}
     base = bssn_factory(env_cfg)
 
     def flaky(n: int) -> Any:
         env = base(n)
         step = env.step
+        calls["made"] += 1
+        training = calls["made"] == 1  # the trainer's own env; evaluation makes others
 
         def boom(actions: Any) -> Any:
-            calls["n"] += 1
-            if n == cfg.num_envs and calls["n"] == 20 * 2 + 7:  # inside round 3
+            calls["n"] += training
+            if training and calls["n"] == 20 * 2 + 7:  # inside round 3
                 raise Interrupt
             return step(actions)
 

@@ -63,3 +63,22 @@ def test_table2_paper_column_is_for_the_papers_methods_only() -> None:
     assert not is_paper_method("maddpg", {"maddpg": "MADDPG [set, pointer]"})
     assert is_paper_method("kmeans", {}) and not is_paper_method("kmeans-tuned", {})
     assert not is_paper_method("njnp", {})  # the paper has no NJNP row
+
+
+def test_the_hypothesis_baseline_gets_a_paired_row() -> None:
+    from mcec.report.data import Group
+    from mcec.report.tables import paired_frame
+
+    frame = pd.DataFrame(
+        _rows("njnp", "heuristic", "njnp-x", [10, 20, 30, 40])
+        + _rows("idle", "heuristic", "idle-x", [1, 2, 3, 4])
+        + _rows("maddpg", "learned", "a", [2, 3, 4, 5])
+        + _rows("maddpg", "learned", "b", [3, 4, 5, 6]))
+    hyp = {"claim": "c", "metric": "avg_residual_energy_j", "baseline": "idle"}
+    group = Group("g", pd.DataFrame(), {"spec": {"hypothesis": hyp}}, episodes=frame)
+    rows = paired_frame(group, (("avg_residual_energy_j", "Avg (J)", 1.0),))
+    assert list(rows["heuristic"]) == ["njnp", "idle"]  # idle is a floor: only as the baseline
+    assert rows.iloc[1]["diff"] == pytest.approx(1.5)
+    plain = paired_frame(Group("g", pd.DataFrame(), None, episodes=frame),
+                         (("avg_residual_energy_j", "Avg (J)", 1.0),))
+    assert list(plain["heuristic"]) == ["njnp"]

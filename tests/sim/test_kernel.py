@@ -114,7 +114,7 @@ def test_parallel_chunks_equal_serial() -> None:
         st = cores[1].state
         obs = np.empty_like(r_par.obs)
         rew = np.empty((b, 3))
-        mt = np.empty((b, kernel.NUM_METRICS))
+        mt = np.zeros((b, kernel.NUM_METRICS))
         tg = np.empty((b, 3), dtype=np.int64)
         kernel.step_serial(st.node_xy, st.energy, st.alive, st.rate, st.rate_mean, st.uav_pos,
                            st.battery, st.dock_slots, st.seen_energy, st.seen_step, st.t,
@@ -139,3 +139,11 @@ def test_kernel_head_matches_the_observation_layout() -> None:
     paper = load_env_config("paper")
     depot = load_env_config("paper", {"depots.positions_m": [[500.0, 500.0]]})
     assert (head_dim(paper), head_dim(depot)) == (kernel.HEAD_BASE, kernel.HEAD_DEPOT)
+
+
+def test_kernel_metric_columns_follow_slot_metrics() -> None:
+    from mcec.sim.core import SLOT_METRICS
+
+    assert SLOT_METRICS.index("needy_distance_m") == kernel.M_NEEDY
+    assert SLOT_METRICS.index("safety_interventions") == kernel.M_SAFETY
+    assert len(SLOT_METRICS) == kernel.NUM_METRICS

@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import numpy as np
@@ -55,3 +56,27 @@ def test_without_deaths_the_lifetime_is_the_episode(make_vec: Any) -> None:
     for _ in range(5):
         _, _, _, _, info = env.step(np.zeros((1, 3, 3)))
     assert info["episode"]["network_lifetime_s"][0] == pytest.approx(5 * DT)
+
+
+def test_needy_distance_and_charging_slots_are_hand_computed(scene: Any) -> None:
+    # Needy: alive and below information.request_threshold x E_cap = 400 J. Node 0 (300 J) is
+    # needy, 50 m from UAV 0 and 500 m from UAV 1; node 1 (700 J) lies under UAV 1, which charges
+    # it; node 2 (300 J) is dead, so it is not needy.
+    sc = scene(num_uavs=2, num_nodes=3)
+    sc.nodes([[130.0, 140.0], [900.0, 100.0], [100.0, 101.0]], [300.0, 700.0, 300.0],
+             [0.01, 0.01, 0.01]).uavs([[100.0, 100.0, 10.0], [900.0, 100.0, 10.0]])
+    sc.state.alive[0, 2] = False
+    sc.state.energy[0, 2] = 0.0
+    _, _, _, _, info = sc.step()
+    assert info["needy_distance_m"][0] == pytest.approx((50.0 + math.hypot(770.0, 40.0)) / 2)
+    assert info["charging_uavs"][0] == 1
+    sc.state.uav_pos[0, 1] = [500.0, 500.0, 10.0]  # away from every node: nobody charges
+    sc.state.energy[0, 0] = 500.0  # nothing needy: each UAV counts 0
+    for _ in range(3):
+        _, _, _, _, info = sc.step()
+    assert info["needy_distance_m"][0] == 0.0
+    assert info["charging_uavs"][0] == 0
+    env = sc.env
+    summary = env.core.episode_summary(info)
+    assert summary["charging_slot_fraction"][0] == pytest.approx(1 / 4)
+    assert summary["needy_distance_m"][0] == pytest.approx((50.0 + math.hypot(770.0, 40.0)) / 8)

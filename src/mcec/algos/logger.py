@@ -38,6 +38,10 @@ def _truncate_csv(path: Path, max_episode: int) -> None:
         csv.writer(f).writerows(kept)
     tmp.replace(path)
 
+DIAGNOSTICS = ("energy_delivered_j", "charging_slot_fraction", "needy_distance_m")
+"""Episode metrics that say whether a policy charges at all (docs/training.md, 'Diagnostics'),
+logged to TensorBoard beside the headline ones; metrics.csv and eval.csv hold every metric."""
+
 
 class CsvLog:
     """Append-only CSV whose columns are fixed by the first row (or the existing header)."""
@@ -86,7 +90,7 @@ class RunLogger:
             return
         for row in rows:
             for key in ("episode_reward", "survival_rate", "avg_residual_energy_j",
-                        "dead_nodes", "collisions"):
+                        "dead_nodes", "collisions", *DIAGNOSTICS):
                 if key in row:
                     self.tb.add_scalar(f"train/{key}", row[key], int(row["episode"]))
         last = int(rows[-1]["episode"])
@@ -96,7 +100,8 @@ class RunLogger:
     def evaluation(self, row: dict[str, Any]) -> None:
         self.evals.write([row])
         if self.tb is not None:
-            for key in ("episode_reward", "survival_rate", "avg_residual_energy_j", "dead_nodes"):
+            for key in ("episode_reward", "survival_rate", "avg_residual_energy_j", "dead_nodes",
+                        *DIAGNOSTICS, "q_eval", "return_eval", "q_gap"):
                 if key in row:
                     self.tb.add_scalar(f"eval/{key}", row[key], int(row["episode"]))
 

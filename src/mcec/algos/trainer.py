@@ -38,6 +38,7 @@ from mcec.algos.checkpoint import (
     save_checkpoint,
 )
 from mcec.algos.config import TrainConfig
+from mcec.algos.diagnostics import q_calibration
 from mcec.algos.evaluate import evaluate_bssn, held_out_seeds, run_episodes, summarize
 from mcec.algos.features import NodeFeatures, hover_deadzone, hover_preimage, node_potential
 from mcec.algos.guards import (
@@ -59,6 +60,8 @@ from mcec.policies.base import Policy
 EnvFactory = Callable[[int], VecEnv]
 STAT_KEYS = ("critic_loss", "actor_loss", "q", "q_target", "cql_gap", "prior_kl")
 """Learner statistics logged per round (means over the round's updates)."""
+CALIBRATION_SEEDS = 4
+"""Evaluation episodes on which the critic's values are compared with realised returns."""
 
 
 def bssn_factory(env_cfg: EnvConfig) -> EnvFactory:
@@ -388,12 +391,18 @@ class Trainer:
         return held_out_seeds(self.cfg.eval_episodes)
 
     def evaluate(self) -> dict[str, float]:
-        """Deterministic actors on the held-out seeds; logged to eval.csv and TensorBoard."""
+        """Deterministic actors on the held-out seeds; logged to eval.csv and TensorBoard, with
+        the critic's calibration on the first :data:`CALIBRATION_SEEDS` of them
+        (:func:`mcec.algos.diagnostics.q_calibration`)."""
         seeds = self.eval_seeds()
         if self.env_cfg is not None:
             res = evaluate_bssn(self.policy(), self.env_cfg, seeds)
         else:
             res = summarize(run_episodes(self.make_env(len(seeds)), self.policy(), seeds))
+        few = seeds[:CALIBRATION_SEEDS]
+        res.update(q_calibration(self.learner, self.make_env(len(few)), few, self.cfg.gamma,
+                                 self.cfg.reward_scale, self.cfg.hover_deadzone,
+                                 self.episode_steps))
         row = {"episode": self.episodes, "env_steps": self.env_steps, **res}
         self.logger.evaluation(row)
         self.last_eval, self.last_eval_episode = row, self.episodes

@@ -74,6 +74,10 @@ class Hypothesis(_Frozen):
     test: str = Field(min_length=1, description="The test and its unit, e.g. 'paired "
                       "t-interval over training seeds on the shared held-out episodes'.")
     alpha: float = Field(0.05, gt=0, lt=1, description="Significance level.")
+    baseline: str | None = Field(
+        None, description="The method the test is against, when it is not the best tuned "
+        "heuristic (e.g. idle: whether a learned method charges at all); the report's paired "
+        "table then has that row too.")
 
     @field_validator("metric")
     @classmethod

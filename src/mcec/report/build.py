@@ -46,6 +46,7 @@ from mcec.report.tables import (
     num,
     paired_display,
     paired_frame,
+    paired_metrics,
     stats_frame,
     table2_frame,
     training_frame,
@@ -128,11 +129,13 @@ def _group_blocks(group: Group, out: Path, prefix: str, frames: int) -> list[Blo
     order = ordering_sentence(group)
     if order is not None:
         blocks.append(order)
-    paired = paired_frame(group)
+    compared = paired_metrics(group)
+    paired = paired_frame(group, compared)
     if not paired.empty:
         paired.to_csv(out / f"{prefix}paired.csv", index=False)
         blocks.append(Table("Learned methods against the best heuristics, paired on the same "
-                            "episodes", paired_display(paired, group.labels), PAIRED_NOTE))
+                            "episodes", paired_display(paired, group.labels, compared),
+                            PAIRED_NOTE))
     pairs = comparison_frame(group)
     if not pairs.empty:
         pairs.to_csv(out / f"{prefix}comparisons.csv", index=False)

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import math
+from typing import Any
 
 import pandas as pd
 
@@ -32,6 +33,8 @@ EXTRA_METRICS = (
     ("stranded_uavs", "Stranded UAVs", 1.0),
     ("depot_energy_j", "Depot energy (kJ)", 1e-3),
     ("network_lifetime_s", "Lifetime to first death (s)", 1.0),
+    ("charging_slot_fraction", "Slots with charging", 1.0),
+    ("needy_distance_m", "Distance to nearest needy node (m)", 1.0),
 )
 
 PAPER_TABLE2: dict[str, dict[str, tuple[float, float]]] = {
@@ -236,7 +239,8 @@ PAIRED_NOTE = ("Each learned method against a heuristic on the same held-out epi
                "95% t-interval (n - 1 df) and a one-sample t test of zero. The heuristic is the "
                "best one on that metric among the tuned heuristics (mcec tune, on training seeds "
                "and layouts) and, in a second row, among the untuned ones (their names give "
-               "any parameter set by hand).")
+               "any parameter set by hand); on the hypothesis's metric also the baseline it "
+               "names, if any.")
 
 
 def best_heuristics(group: Group, metric: str) -> list[str]:
@@ -258,18 +262,40 @@ def best_heuristics(group: Group, metric: str) -> list[str]:
     return out
 
 
+def _hypothesis(group: Group) -> dict[str, Any]:
+    return ((group.manifest or {}).get("spec") or {}).get("hypothesis") or {}
+
+
+def paired_metrics(group: Group) -> tuple[tuple[str, str, float], ...]:
+    """:data:`COMPARE_METRICS`, and the hypothesis's metric where it is not one of them."""
+    key = _hypothesis(group).get("metric")
+    known = {k for k, _, _ in COMPARE_METRICS}
+    if key in _METRIC_ROWS and key not in known:
+        return (_METRIC_ROWS[key], *COMPARE_METRICS)
+    return COMPARE_METRICS
+
+
 def paired_frame(group: Group,
                  metrics: tuple[tuple[str, str, float], ...] = COMPARE_METRICS) -> pd.DataFrame:
     """Long frame of :func:`mcec.report.stats.paired`: every learned method against
-    :func:`best_heuristics` per metric (raw units, survival as a fraction)."""
+    :func:`best_heuristics` per metric (raw units, survival as a fraction), and against the
+    hypothesis's baseline on its metric."""
     from mcec.report.stats import paired
 
     ep = group.episodes
     if ep.empty:
         return pd.DataFrame()
     learned = style.ordered(ep[ep["kind"] == "learned"]["method"].unique())
+    hyp = _hypothesis(group)
+    extra = str(hyp.get("baseline") or "")
+
+    def against(key: str) -> list[str]:
+        best = best_heuristics(group, key)
+        named = key == hyp.get("metric") and extra in set(ep["method"])
+        return [*best, extra] if named and extra not in best else best
+
     frames = [paired(ep, [key], m, h) for key, _, _ in metrics if key in ep
-              for m in learned for h in best_heuristics(group, key)]
+              for m in learned for h in against(key)]
     frames = [f for f in frames if not f.empty]
     return pd.concat(frames, ignore_index=True) if frames else pd.DataFrame()
 

@@ -50,6 +50,7 @@ SLOT_METRICS = (
     "stranded_uavs",
     "safety_interventions",
     "safety_infeasible",
+    "needy_distance_m",
 )
 """Keys of the per-slot metrics (each a (B,) array), see :meth:`BatchedCore.step`."""
 
@@ -71,6 +72,8 @@ EPISODE_METRICS = (
     "depot_energy_j",
     "safety_interventions",
     "safety_infeasible",
+    "charging_slot_fraction",
+    "needy_distance_m",
     "network_lifetime_s",
     "length",
 )
@@ -80,12 +83,13 @@ EPISODE_METRICS = (
 INT_METRICS = ("dead_nodes", "collisions", "charging_uavs", "depleted_uavs", "stranded_uavs",
                "safety_interventions", "safety_infeasible")
 _ACC_KEYS = ("reward", "energy", "throughput", "collisions", "delivered", "transmitted", "spent",
-             "fairness", "depot", "interventions", "infeasible")
+             "fairness", "depot", "interventions", "infeasible", "needy", "charging_slots")
 """Episode sums: the team reward, then these slot metrics (same order as _ACC_COLS)."""
 _ACC_COLS = np.array([SLOT_METRICS.index(k) for k in (
     "avg_residual_energy_j", "throughput_kbps", "collisions", "energy_delivered_j",
     "energy_transmitted_j", "uav_energy_spent_j", "jain_fairness", "depot_energy_j",
-    "safety_interventions", "safety_infeasible")])
+    "safety_interventions", "safety_infeasible", "needy_distance_m")])
+_CHARGING_COL = SLOT_METRICS.index("charging_uavs")
 _SHIELD_COLS = [SLOT_METRICS.index("safety_interventions"), SLOT_METRICS.index("safety_infeasible")]
 _MIN_COL = SLOT_METRICS.index("min_residual_energy_j")
 _DEAD_COL = SLOT_METRICS.index("dead_nodes")
@@ -148,6 +152,7 @@ class BatchedCore:
         self._vmax = np.array(cfg.uav_speeds)  # (M,)
         self._hover_speed = cc.hover_speed_fraction * self._vmax  # (M,)
         self._radius = np.array(cfg.charging_radii)  # (M,)
+        self._needy_j = cfg.information.request_threshold * cfg.nodes.capacitor_j
         # Per UAV: V_max, hover speed, charging radius (the kernel's view of the three).
         self._uav_params = np.ascontiguousarray(
             np.stack([self._vmax, self._hover_speed, self._radius], axis=1))
@@ -265,6 +270,7 @@ class BatchedCore:
         p[[kernel.P_INV_L, kernel.P_INV_Z, kernel.P_INV_BATT, kernel.P_INV_T]] = (
             1.0 / sc.area_size_m, 1.0 / z_scale(cfg), 1.0 / uc.battery_j, 1.0 / sc.episode_steps)
         p[kernel.P_RATE_KBPS] = nc.data_rate_kbps
+        p[kernel.P_NEEDY] = cfg.information.request_threshold * nc.capacitor_j
         dc = cfg.depots
         p[[kernel.P_DEPOT_W, kernel.P_DOCK_R, kernel.P_SWAP_SLOTS, kernel.P_BATT]] = (
             dc.recharge_power_w, dc.radius_m, self._swap_slots, uc.battery_j)
@@ -380,6 +386,7 @@ class BatchedCore:
         rows = self._rows
         near_d = np.sqrt(dist2[rows, self._cols, nearest])
         near_e = s.energy[rows, nearest]
+        needy_d = physics.needy_distance(dist2, s.energy, s.alive, self._needy_j)
         takes = s.alive[rows, nearest] | nc.revive_on_charge
         ok = (near_d <= self._radius) & flying & (speed <= self._hover_speed)
         ok &= takes & (near_e < nc.capacitor_j)
@@ -451,6 +458,7 @@ class BatchedCore:
                                      else shield[1].sum(axis=1)),
             "safety_infeasible": (np.zeros(self.num_envs, dtype=np.int64) if shield is None
                                   else shield[2]),
+            "needy_distance_m": needy_d,
         }
         metric_rows = np.stack(
             [np.asarray(metrics[k], dtype=np.float64) for k in SLOT_METRICS], axis=1
@@ -480,7 +488,8 @@ class BatchedCore:
     def _accumulate(self, r: NDArray[np.float64], rows: NDArray[np.float64]) -> None:
         """Add one slot to the episode sums; ``rows`` (B, len(SLOT_METRICS)) are its metrics."""
         self._acc_sum[:, 0] += r.sum(axis=1) * (1.0 / self.m)
-        self._acc_sum[:, 1:] += rows[:, _ACC_COLS]
+        self._acc_sum[:, 1:-1] += rows[:, _ACC_COLS]
+        self._acc_sum[:, -1] += rows[:, _CHARGING_COL] > 0
         np.minimum(self._acc_min, rows[:, _MIN_COL], out=self._acc_min)
         first = (self._first_death < 0) & (rows[:, _DEAD_COL] > 0)
         self._first_death[first] = self.state.t[first]
@@ -512,6 +521,8 @@ class BatchedCore:
             "depot_energy_j": a["depot"].copy(),
             "safety_interventions": a["interventions"].copy(),
             "safety_infeasible": a["infeasible"].copy(),
+            "charging_slot_fraction": a["charging_slots"] / steps,
+            "needy_distance_m": a["needy"] / steps,
             "network_lifetime_s": np.where(self._first_death < 0, self.state.t,
                                            self._first_death) * self.cfg.scenario.slot_s,
             "length": self.state.t.astype(np.float64),

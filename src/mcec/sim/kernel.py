@@ -33,8 +33,8 @@ except ImportError:  # pragma: no cover - exercised only where numba is missing
  P_WAVG, P_LAMBDA, P_C, P_INV_L, P_INV_Z, P_INV_BATT, P_INV_T, P_RATE_KBPS, P_DEPOT_W, P_DOCK_R,
  P_SWAP_SLOTS, P_BATT, P_BURST_X, P_BURST_ON, P_BURST_OFF, P_WMIN, P_WFAIR, P_WTP,
  P_WLIFE, P_VNODE_MIN, P_VNODE_MAX, P_CH_A, P_CH_B, P_G_LOS, P_G_NLOS, P_JITTER, P_HM, P_HA,
- P_HB) = range(49)
-NUM_PARAMS = 49
+ P_HB, P_NEEDY) = range(50)
+NUM_PARAMS = 50
 # Integer flags.
 (I_FIXED_ALT, I_REVIVE, I_PROCESS, I_DEATH_EVENT, I_GLOBAL, I_SHARED, I_RELATIVE,
  I_TEAMMATES, I_AVG_DELTA, I_SWAP, I_MOBILE, I_CHANNEL, I_RAYLEIGH, I_LOGISTIC) = range(14)
@@ -44,8 +44,11 @@ CHANNEL_SALT = 0xD1B54A32D192ED03
 MOBILITY_SALT = 0x5851F42D4C957F2D
 """XORed into an episode's key for the mobility stream (as mcec.sim.core uses it)."""
 PROCESS_CODE = {"ou": 0, "constant": 1, "iid": 2, "bursty": 3}
-# Columns of the metrics output, in SLOT_METRICS order.
-NUM_METRICS = 14
+# Columns of the metrics output, in SLOT_METRICS order: the kernel fills all but the safety
+# filter's two (M_SAFETY, M_SAFETY + 1), which the caller fills.
+NUM_METRICS = 17
+M_SAFETY = 14
+M_NEEDY = 16
 # Observation entries before the node block (mcec.sim.observation.head_dim): own position and
 # battery, then the nearest depot's offset and distance only where depots exist.
 HEAD_BASE = 4
@@ -147,9 +150,11 @@ def _step_range(
             for c in range(3):
                 uav_pos[b, j, c] = new_pos[j, c]
         # -- charging: eq. (1), one-to-one (section 3.1)
+        needy_sum = 0.0
         for j in range(m):
             best = np.inf
             arg = 0
+            needy = np.inf
             for i in range(n):
                 ox = node_xy[b, i, 0] - uav_pos[b, j, 0]
                 oy = node_xy[b, i, 1] - uav_pos[b, j, 1]
@@ -160,6 +165,10 @@ def _step_range(
                 if dd < best:
                     best = dd
                     arg = i
+                if alive[b, i] and energy[b, i] < p[P_NEEDY] and dd < needy:
+                    needy = dd
+            if needy < np.inf:
+                needy_sum += math.sqrt(needy)
             nearest[j] = arg
             near_d[j] = math.sqrt(best)
             i = arg
@@ -344,6 +353,7 @@ def _step_range(
         metrics[b, 11] = jain
         metrics[b, 12] = added_sum
         metrics[b, 13] = stranded
+        metrics[b, M_NEEDY] = needy_sum * (1.0 / m)
         # -- observation (eq. 11); layout of mcec.sim.observation.observation_dim
         H = HEAD_DEPOT if depots.shape[0] > 0 else HEAD_BASE
         for j in range(m):

@@ -184,6 +184,18 @@ def jain_fairness(energy: F) -> F:
     return np.where(s2 > 0, s * s / (n * np.maximum(s2, 1e-300)), 1.0)
 
 
+def needy_distance(dist2: F, energy_j: F, alive: Bool, threshold_j: float) -> F:
+    """Mean over UAVs of the ground distance to the nearest needy node (alive, below
+    ``threshold_j``), m, (B,); a UAV counts 0 where no node is needy (a diagnostic, not eq. 2).
+
+    Args:
+        dist2: (B, M, N) squared UAV-node ground distances, m^2; energy_j, alive: (B, N).
+    """
+    needy = alive & (energy_j < threshold_j)  # (B, N)
+    d2 = np.where(needy[:, None, :], dist2, np.inf).min(axis=2)  # (B, M)
+    return np.where(np.isfinite(d2), np.sqrt(np.where(np.isfinite(d2), d2, 0.0)), 0.0).mean(axis=1)
+
+
 def nearest_depot(uav_xy: F, depots: F) -> tuple[F, F, F]:
     """Offsets to each UAV's nearest depot (docs/model.md 'Depots').
 
