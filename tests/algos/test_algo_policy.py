@@ -58,3 +58,17 @@ def test_same_shape_but_other_observations_are_rejected(run: Path, env_cfg: EnvC
     other = load_env_config(env_cfg, {"observation.global_nodes": True})
     with pytest.raises(CheckpointError, match=r"--set observation\.global_nodes=False"):
         load_policy(run, other)
+
+
+def test_a_checkpoint_from_before_the_depot_fix_gets_its_centre_depot_back() -> None:
+    from mcec.algos.policy import legacy_depot
+    from mcec.config import load_env_config
+    from mcec.sim.observation import observation_dim
+
+    cfg = load_env_config("paper")
+    dim = observation_dim(cfg)
+    old = legacy_depot(cfg, dim + 3)  # the observation had the centre depot's three entries
+    assert old.depot_positions == [(500.0, 500.0)] and observation_dim(old) == dim + 3
+    assert legacy_depot(cfg, dim) is cfg
+    explicit = load_env_config("paper", {"depots.positions_m": [[0.0, 0.0]]})
+    assert legacy_depot(explicit, dim + 3) is explicit

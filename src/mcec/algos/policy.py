@@ -114,6 +114,8 @@ def load_policy(path: str | Path, env_cfg: EnvConfig | None = None) -> LearnedPo
     payload = load_checkpoint(ckpt, complete=True)
     stored_env = payload["config"].get("env")
     trained_on = EnvConfig.model_validate(stored_env) if stored_env is not None else None
+    if trained_on is not None:
+        trained_on = legacy_depot(trained_on, int(payload["spaces"]["obs_shape"][0]))
     cfg = TrainConfig.model_validate(payload["config"]["train"])
     transfer = cfg.set_networks and env_cfg is not None
     if env_cfg is not None:
@@ -137,6 +139,15 @@ def load_policy(path: str | Path, env_cfg: EnvConfig | None = None) -> LearnedPo
                          "per_uav), so it runs on any N but only on its own M")
             raise CheckpointError(f"{ckpt}: the checkpoint's spaces do not match the "
                                   f"environment: {'; '.join(diff)}{hint}")
+        if trained_on is not None and bool(trained_on.depot_positions) != bool(
+                env_cfg.depot_positions):
+            flags = [f"--set {k}={v}" for k, v in env_differences(trained_on, env_cfg)
+                     if k.startswith("depots.")]
+            raise CheckpointError(f"{ckpt}: the policy was trained "
+                                  f"{'with' if trained_on.depot_positions else 'without'} depot "
+                                  "entries in its observation, this environment has "
+                                  f"{'none' if trained_on.depot_positions else 'them'}"
+                                  + (f"; evaluate with {' '.join(flags)}" if flags else ""))
         if trained_on is not None and trained_on.observation != env_cfg.observation:
             # Same shapes, different meaning (global_nodes, node_frame, sensing radius, ...).
             flags = [f"--set {k}={v}" for k, v in env_differences(trained_on, env_cfg)
@@ -150,6 +161,21 @@ def load_policy(path: str | Path, env_cfg: EnvConfig | None = None) -> LearnedPo
         obs_dim, agents = actual["obs_shape"][0], actual["num_agents"]
     return LearnedPolicy(actor, f"{cfg.algo}:{ckpt.parent.parent.name or ckpt.name}",
                          obs_dim, agents, env_cfg or trained_on, hover=cfg.hover_deadzone)
+
+
+def legacy_depot(trained_on: EnvConfig, obs_dim: int) -> EnvConfig:
+    """The env a checkpoint was trained in. Before 2026-12-22 ``depots.positions_m: null`` put
+    one depot at the centre, whose three entries the observation carried; such a checkpoint's
+    observation is 3 longer than its stored config now gives, and its env is the stored one with
+    that depot made explicit."""
+    from mcec.sim.observation import observation_dim
+
+    if trained_on.depot_positions or obs_dim != observation_dim(trained_on) + 3:
+        return trained_on
+    c = trained_on.scenario.area_size_m / 2.0
+    d = trained_on.model_dump(mode="json")
+    d["depots"]["positions_m"] = [[c, c]]
+    return EnvConfig.model_validate(d)
 
 
 def env_differences(a: EnvConfig, b: EnvConfig) -> list[tuple[str, Any]]:

@@ -56,8 +56,10 @@ from mcec.report.trajectories import animation, fig3_trajectories
 STATS_NOTE = ("Cells: mean ± sample std. n counts the units of variation: training seeds for a "
               "learned method (each first averaged over its held-out episodes), held-out "
               "episodes for a heuristic (no training seed). Every method ran on the same "
-              "held-out evaluation seeds (1,000,000 + k), never trained on. table2.csv adds the "
-              "95% t-intervals.")
+              "held-out evaluation seeds (1,000,000 + k), never trained on. table2.csv adds "
+              "95% intervals of the mean: Student-t for the reward; for a bounded metric "
+              "(energy, counts, rates) the percentile bootstrap with 10 or more units, and with "
+              "fewer the t-interval cut to the metric's range, so none reaches below 0.")
 PAPER_NOTE = ("The paper's values are copied from its Table 2 (mean ± the value it prints); "
               "methods it does not report have '-'.")
 

@@ -3,7 +3,8 @@
 A learned method's result varies with its *training seed*: each run is first averaged over its
 held-out episodes, and the spread is over runs (training seeds). A heuristic has no training
 seed: its spread is over the held-out episodes themselves. Both are summarized the same way:
-mean, sample standard deviation (ddof = 1) and the 95% Student-t interval of the mean.
+mean, sample standard deviation (ddof = 1) and a 95% interval of the mean: Student-t for the
+reward, and for a bounded metric one inside its bounds (:mod:`mcec.evaluation.stats`).
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ import numpy as np
 import pandas as pd
 from scipy import stats as st
 
-from mcec.evaluation.stats import summarize
+from mcec.evaluation.stats import SUPPORT, summarize
 
 
 def units(frame: pd.DataFrame, values: Sequence[str], keys: Sequence[str] = ()) -> pd.DataFrame:
@@ -56,7 +57,7 @@ def describe(unit_frame: pd.DataFrame, values: Sequence[str],
             x = x[np.isfinite(x)]
             if x.size == 0:
                 continue
-            s = summarize(x)
+            s = summarize(x, support=SUPPORT.get(v))
             rows.append({**base, "metric": v, "n": s.n,
                          "unit_of": "training seeds" if base["kind"] == "learned" else "episodes",
                          "mean": s.mean, "std": s.std, "ci95_low": s.ci_low,
