@@ -35,9 +35,9 @@ train:
   keep_checkpoints: 1
   save_buffer: true
   tensorboard: true
-grid:
-  charging.hover_speed_fraction: [0.1, 1.0]
-  charging.radius_m: [10.0, 30.0]
+grid:  # easiest first: (c), (a), (b), then the paper's setting
+  charging.hover_speed_fraction: [1.0, 0.1]
+  charging.radius_m: [30.0, 10.0]
 eval:
   seeds: 10
   layouts: 5
