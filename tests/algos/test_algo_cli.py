@@ -60,6 +60,11 @@ def test_every_training_config_file_resolves(path: Path) -> None:
     ("warmup_controller=nosuch", "train.warmup_controller: unknown controller 'nosuch'"),
     ("buffer_size=1000000000000", "train.buffer_size: 1,000,000,000,000 transitions need"),
     ("batch_size=true", "train.batch_size"),
+    ("network.actor_hidden=[100000,100000]", "train.network: actor_hidden [100000, 100000]"),
+    ("actor_lr=1e6", "train.actor_lr"),
+    ("critic_lr=1e6", "train.critic_lr"),
+    ("reward_scale=1e308", "train.reward_scale"),
+    ("noise.sigma_start=1e9", "sigma_start"),
 ])
 def test_bad_training_settings_are_one_line_errors(setting: str, names: str, tmp_path: Path,
                                                    capsys: pytest.CaptureFixture[str]) -> None:

@@ -43,3 +43,9 @@ def test_egocentric_critics_of_a_set_actor_need_listed_nodes() -> None:
         TrainConfig(features=FeatureConfig(kind="set", critic_view="egocentric", k_nearest=0,
                                            k_neediest=0))
     TrainConfig(features=FeatureConfig(kind="set", k_nearest=0, k_neediest=0))  # set critics
+
+
+def test_mlp_parameter_count_by_hand() -> None:
+    from mcec.algos.guards import mlp_parameters
+
+    assert mlp_parameters([3, 4, 2]) == (3 + 1) * 4 + (4 + 1) * 2

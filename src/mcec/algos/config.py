@@ -136,8 +136,9 @@ class NoiseConfig(_Frozen):
     kind: Literal["gaussian", "ou"] = Field(
         "gaussian", description="Gaussian (TD3's choice) or Ornstein-Uhlenbeck (DDPG's)."
     )
-    sigma_start: float = Field(0.3, ge=0, description="Noise scale at the first step.")
-    sigma_end: float = Field(0.05, ge=0, description="Noise scale after the annealing.")
+    sigma_start: float = Field(0.3, ge=0, le=10, description="Noise scale at the first step "
+                               "(actions lie in [-1, 1]).")
+    sigma_end: float = Field(0.05, ge=0, le=10, description="Noise scale after the annealing.")
     anneal_fraction: float = Field(
         0.5, gt=0, le=1, description="Fraction of the training budget over which sigma anneals."
     )
@@ -194,8 +195,8 @@ class TrainConfig(_Frozen):
         "joint-obs", description="Centralized critics read the joint observation O (eq. 20) or "
         "the global state (eqs. 8-10). Ignored by iddpg."
     )
-    actor_lr: float = Field(1e-4, gt=0, description="alpha (Table 1).")
-    critic_lr: float = Field(1e-3, gt=0, description="beta (Table 1).")
+    actor_lr: float = Field(1e-4, gt=0, le=1, description="alpha (Table 1).")
+    critic_lr: float = Field(1e-3, gt=0, le=1, description="beta (Table 1).")
     gamma: float = Field(0.95, ge=0, lt=1, description="Discount factor (Table 1).")
     n_step: int = Field(
         1, ge=1, le=32, description="Steps per stored transition: the target bootstraps after "
@@ -229,7 +230,8 @@ class TrainConfig(_Frozen):
         1e-3, ge=0, description="Penalty on the actor's squared pre-tanh output, keeps tanh out "
         "of saturation (the original MADDPG code uses 1e-3)."
     )
-    reward_scale: float = Field(1.0, gt=0, description="Rewards are multiplied by this in eq. 22.")
+    reward_scale: float = Field(1.0, gt=0, le=1e6, description="Rewards are multiplied by this "
+                                "in eq. 22.")
     bc_alpha: float | None = Field(
         None, gt=0, description="TD3+BC (Fujimoto & Gu 2021): the actor maximises lambda Q_j - "
         "||mu_j(o_j) - a_j||^2 over the buffer's actions a_j, lambda = bc_alpha / mean |Q_j| "

@@ -4,6 +4,7 @@ divergence (:class:`TrainingDiverged`)."""
 
 from __future__ import annotations
 
+import itertools
 from pathlib import Path
 from typing import Any
 
@@ -52,19 +53,47 @@ def check_device(device: str) -> None:
         raise ConfigError(f"train.device: {device!r} is not available on this machine")
 
 
-def check_buffer_memory(cfg: TrainConfig, spec: AgentSpec, limit: float = 0.8) -> None:
-    """Refuse a replay buffer larger than ``limit`` of this machine's memory, with its size."""
+def _memory() -> float | None:
     import os
 
+    try:
+        return float(os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES"))
+    except (ValueError, OSError, AttributeError):  # not a POSIX machine: no check
+        return None
+
+
+def check_buffer_memory(cfg: TrainConfig, spec: AgentSpec, limit: float = 0.8) -> None:
+    """Refuse a replay buffer larger than ``limit`` of this machine's memory, with its size."""
     from mcec.config import ConfigError
 
     per = 4 * (spec.num_agents * (2 * spec.obs_dim + spec.act_dim + 1) + 2 * spec.state_dim + 3)
     need = float(cfg.buffer_size) * per
-    try:
-        total = float(os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES"))
-    except (ValueError, OSError, AttributeError):  # not a POSIX machine: no check
-        return
-    if need > limit * total:
+    total = _memory()
+    if total is not None and need > limit * total:
         raise ConfigError(f"train.buffer_size: {cfg.buffer_size:,} transitions need about "
                           f"{need / 1e9:.3g} GB, more than {limit:.0%} of this machine's "
+                          f"{total / 1e9:.3g} GB")
+
+
+def mlp_parameters(widths: list[int]) -> int:
+    """Weights and biases of a fully connected network with these layer widths."""
+    return sum((a + 1) * b for a, b in itertools.pairwise(widths))
+
+
+def check_network_memory(cfg: TrainConfig, spec: AgentSpec, limit: float = 0.5) -> None:
+    """Refuse hidden layers whose networks (online and target, with Adam's two moments: 4 copies
+    of every parameter, float32, one actor and one critic per agent) would take more than
+    ``limit`` of this machine's memory. MLP widths over the raw observation: an upper bound for
+    the feature and set networks, whose inputs are no wider."""
+    from mcec.config import ConfigError
+
+    net, m = cfg.network, spec.num_agents
+    joint = m * (spec.obs_dim + spec.act_dim) + spec.state_dim
+    need = 16.0 * m * (mlp_parameters([spec.obs_dim, *net.actor_hidden, spec.act_dim])
+                       + mlp_parameters([joint, *net.critic_hidden, 1]))
+    total = _memory()
+    if total is not None and need > limit * total:
+        raise ConfigError(f"train.network: actor_hidden {list(net.actor_hidden)} and "
+                          f"critic_hidden {list(net.critic_hidden)} need about {need / 1e9:.3g} "
+                          f"GB of parameters, more than {limit:.0%} of this machine's "
                           f"{total / 1e9:.3g} GB")

@@ -45,6 +45,7 @@ from mcec.algos.guards import (
     TrainingDiverged,
     check_buffer_memory,
     check_device,
+    check_network_memory,
     check_same_run,
 )
 from mcec.algos.learner import Learner
@@ -130,6 +131,7 @@ class Trainer:
         self.env = make_env(cfg.num_envs)
         self.spec = AgentSpec.of(self.env)
         check_buffer_memory(cfg, self.spec)
+        check_network_memory(cfg, self.spec)
         self.spaces = space_fingerprint(self.env)
         steps = getattr(self.env, "episode_steps", None)
         if steps is None and env_cfg is not None:
