@@ -4,10 +4,12 @@ from __future__ import annotations
 
 from typing import Any
 
+import numpy as np
 import pytest
 
-from mcec.config import ConfigError
+from mcec.config import ConfigError, load_env_config
 from mcec.policies import make_policy
+from mcec.policies.steering import slots_to_reach
 
 TARGET_BASED = ["partition-greedy", "kmeans", "two-layer", "njnp", "edf"]
 HALF = 0.5  # request threshold of these scenarios: nodes request below 400 J
@@ -101,3 +103,17 @@ def test_heuristic_parameters_are_validated() -> None:
     with pytest.raises(ConfigError, match="target_level must exceed request_threshold"):
         make_policy("edf", request_threshold=0.8, target_level=0.8)
     assert make_policy("two-layer", period_slots=7).config.period_slots == 7
+
+
+@pytest.mark.parametrize(("extra_j", "first"), [(0.0, 1), (1e-6, 0)])
+def test_edf_feasibility_at_its_boundary(hand: Any, drive: Any, extra_j: float,
+                                         first: int) -> None:
+    # Node 0 (most urgent) is feasible only if energy left on arrival is positive: E - rate x
+    # slot x slots_to_reach > 0. Exactly 0 left: skipped for node 1; a micro-joule more: taken.
+    cfg = load_env_config("paper", {"scenario.num_nodes": 2, "scenario.num_uavs": 1})
+    k = int(slots_to_reach(np.array(300.0), cfg))
+    rate = 0.125  # binary-exact, so 0.125 x 6.4 x k is exact
+    xy, e, r = [[800.0, 500.0], [500.0, 700.0]], [rate * 6.4 * k + extra_j, 300.0], [rate, 0.05]
+    pol = make_policy("edf", request_threshold=HALF)
+    drive(hand(xy, e, r, [[500.0, 500.0]]), pol, 1)
+    assert pol.target[0, 0] == first
