@@ -1,6 +1,6 @@
-"""The batched update is MADDPG: equal to a per-agent loop, local critics for IDDPG, eq. (22)'s
-target with bootstrapping on truncation only, TD3's smoothing inside the action bounds."""
-
+"""The batched update is MADDPG: equal to a per-agent loop, IDDPG equal to independent DDPG
+learners written out, eq. (22)'s target with bootstrapping on truncation only, TD3's smoothing
+inside the action bounds."""
 from __future__ import annotations
 
 import pytest
@@ -211,3 +211,66 @@ def test_td3_bc_actor_loss_on_hand_computed_terms() -> None:
     for _ in range(30):
         tiny._actor_step(batch)
     assert (tiny.actor(batch.obs) - batch.actions).pow(2).mean() < 0.8 * before
+
+
+class LoopIDDPG:
+    """Independent DDPG learners, written out: agent j's critic reads only (o_j, a_j) and its
+    target only (o'_j, mu'_j(o'_j)) (the paper's IDDPG baseline, section 5.1)."""
+
+    def __init__(self, c: TrainConfig) -> None:
+        from mcec.bench.train import _mlp
+
+        m, d, a = SPEC.num_agents, SPEC.obs_dim, SPEC.act_dim
+        h_a, h_c = c.network.actor_hidden, c.network.critic_hidden
+        self.c, self.m = c, m
+        self.actors = [_mlp([d, *h_a, a], nn.Tanh()) for _ in range(m)]
+        self.critics = [_mlp([d + a, *h_c, 1], None) for _ in range(m)]
+        self.actor_t = [_mlp([d, *h_a, a], nn.Tanh()) for _ in range(m)]
+        self.critic_t = [_mlp([d + a, *h_c, 1], None) for _ in range(m)]
+        self.a_opt = [torch.optim.Adam(x.parameters(), lr=c.actor_lr) for x in self.actors]
+        self.c_opt = [torch.optim.Adam(x.parameters(), lr=c.critic_lr) for x in self.critics]
+
+    def update(self, b: Batch) -> None:
+        c = self.c
+        for j in range(self.m):
+            o, a, no = b.obs[j], b.actions[j], b.next_obs[j]
+            with torch.no_grad():
+                q_next = self.critic_t[j](torch.cat([no, self.actor_t[j](no)], 1)).squeeze(1)
+                z = b.rewards[j] + c.gamma * (1 - b.terminated) * q_next
+            loss = (self.critics[j](torch.cat([o, a], 1)).squeeze(1) - z).pow(2).mean()
+            self.c_opt[j].zero_grad()
+            loss.backward()
+            nn.utils.clip_grad_norm_(self.critics[j].parameters(), c.grad_clip_norm)
+            self.c_opt[j].step()
+            a_loss = -self.critics[j](torch.cat([o, self.actors[j](o)], 1)).mean()
+            self.a_opt[j].zero_grad()
+            a_loss.backward()
+            nn.utils.clip_grad_norm_(self.actors[j].parameters(), c.grad_clip_norm)
+            self.a_opt[j].step()
+        with torch.no_grad():
+            for src, dst in zip(self.actors + self.critics, self.actor_t + self.critic_t,
+                                strict=True):
+                for p, t in zip(src.parameters(), dst.parameters(), strict=True):
+                    t.lerp_(p, c.tau)
+
+
+def test_iddpg_update_equals_independent_learners() -> None:
+    """Three IDDPG updates of the stacked learner and of M independent DDPG learners agree."""
+    c = cfg(algo="iddpg", action_reg=0.0, grad_clip_norm=0.5)
+    ours = learner(c)
+    loop = LoopIDDPG(c)
+    for j in range(SPEC.num_agents):
+        copy_into(ours.actor.mlp.net, j, loop.actors[j])
+        copy_into(ours.actor_target.mlp.net, j, loop.actor_t[j])
+        copy_into(ours.critic.mlp.net, j, loop.critics[j])
+        copy_into(ours.critic_target.mlp.net, j, loop.critic_t[j])
+    gen = torch.Generator().manual_seed(6)
+    for _ in range(3):
+        batch = random_batch(SPEC, 64, gen)
+        ours.update(batch)
+        loop.update(batch)
+    for j in range(SPEC.num_agents):
+        for mine, theirs in ((ours.actor, loop.actors[j]), (ours.critic, loop.critics[j]),
+                             (ours.critic_target, loop.critic_t[j])):
+            for a, b in zip(params_of(mine.mlp.net, j), seq_params(theirs), strict=True):
+                torch.testing.assert_close(a, b, rtol=1e-5, atol=1e-6)
