@@ -1,6 +1,7 @@
 """The batched update is MADDPG: equal to a per-agent loop, IDDPG equal to independent DDPG
 learners written out, eq. (22)'s target with bootstrapping on truncation only, TD3's smoothing
 inside the action bounds."""
+
 from __future__ import annotations
 
 import pytest
