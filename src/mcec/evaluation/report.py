@@ -65,7 +65,8 @@ def tables(summary: pd.DataFrame, title: str) -> list[object]:
     out: list[object] = []
     for part, caption in ((True, "paper Table 2 metrics"), (False, "complementary metrics")):
         t = Table(title=f"{title}: {caption}",
-                  caption=f"mean ± std over {n} episodes, [95% t-interval of the mean]")
+                  caption=f"mean ± std over {n} episodes, [95% interval of the mean: Student-t "
+                  "for the reward, percentile bootstrap for bounded metrics]")
         t.add_column("controller")
         metrics = [m for m in REPORT_METRICS if m.table2 == part]
         for m in metrics:
