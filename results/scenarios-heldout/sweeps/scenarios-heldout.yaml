@@ -3,33 +3,33 @@ grid:
 - preset
 history: []
 runs:
-- run_id: partition-greedy-6ac1a759b35d
+- run_id: partition-greedy-0b7fdff4bd89
   method: partition-greedy
   seed: null
   points:
   - &id001
     preset: endurance
-- run_id: kmeans-b3cf7d448a4d
+- run_id: kmeans-3a5850a2d4bc
   method: kmeans
   seed: null
   points:
   - *id001
-- run_id: two-layer-9001f2c403a4
+- run_id: two-layer-7aa22f3aeb0c
   method: two-layer
   seed: null
   points:
   - *id001
-- run_id: njnp-8207e7e1f4de
+- run_id: njnp-47d50934d606
   method: njnp
   seed: null
   points:
   - *id001
-- run_id: edf-d04590fbcfdc
+- run_id: edf-86b7e09c364b
   method: edf
   seed: null
   points:
   - *id001
-- run_id: idle-ecbc9826aee6
+- run_id: idle-9bbe09dc8535
   method: idle
   seed: null
   points:
@@ -185,6 +185,7 @@ spec:
     edf:
       request_threshold: 0.3
   learned: {}
+  pretrained: {}
   tuned: []
   hypothesis: null
   eval:

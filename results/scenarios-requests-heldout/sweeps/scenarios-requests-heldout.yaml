@@ -3,33 +3,33 @@ grid:
 - preset
 history: []
 runs:
-- run_id: partition-greedy-88723e3cc1b4
+- run_id: partition-greedy-73687926a0fd
   method: partition-greedy
   seed: null
   points:
   - &id001
     preset: endurance
-- run_id: kmeans-87ed57d5d02e
+- run_id: kmeans-4c04619b8904
   method: kmeans
   seed: null
   points:
   - *id001
-- run_id: two-layer-2b9ec826c54d
+- run_id: two-layer-89e25a5ba56f
   method: two-layer
   seed: null
   points:
   - *id001
-- run_id: njnp-8137eac380f9
+- run_id: njnp-4663f2bf5467
   method: njnp
   seed: null
   points:
   - *id001
-- run_id: edf-124c98e1e2db
+- run_id: edf-a7fce041c77c
   method: edf
   seed: null
   points:
   - *id001
-- run_id: idle-e41886b245f8
+- run_id: idle-cdfa4e832eba
   method: idle
   seed: null
   points:
@@ -179,6 +179,7 @@ spec:
     edf:
       request_threshold: 0.3
   learned: {}
+  pretrained: {}
   tuned: []
   hypothesis: null
   eval:
