@@ -82,3 +82,27 @@ def test_pool_workers_die_with_their_driver(tmp_path: Path) -> None:
         time.sleep(0.1)
     os.kill(worker, signal.SIGKILL)
     pytest.fail("the pool worker outlived its driver by 10 s")
+
+
+def test_a_ray_task_dies_with_the_driver_it_watches(tmp_path: Path) -> None:
+    # A Ray worker's parent is the raylet, so it watches the driver's pid instead: here a
+    # stand-in driver (a sleeping process) is killed, and the guarded task's process follows.
+    driver = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(120)"])
+    task = textwrap.dedent(f"""
+        import os, sys, time
+        from mcec.experiments.backends import guarded_run
+        def fn(spec, root):
+            print(os.getpid(), flush=True)
+            time.sleep(120)
+        guarded_run(fn, {driver.pid}, None, "")
+    """)
+    proc = subprocess.Popen([sys.executable, "-c", task], stdout=subprocess.PIPE, text=True)
+    assert proc.stdout is not None
+    int(proc.stdout.readline())
+    driver.kill()
+    driver.wait()
+    try:
+        assert proc.wait(timeout=10) == 1
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        pytest.fail("the task outlived its driver by 10 s")

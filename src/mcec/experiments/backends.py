@@ -74,6 +74,37 @@ def die_with_parent(parent: int, poll_s: float = 1.0) -> None:
     threading.Thread(target=watch, name="mcec-parent-watchdog", daemon=True).start()
 
 
+def die_with_driver(driver: int, poll_s: float = 1.0) -> None:
+    """End this process soon after process ``driver`` (on the same machine) is gone: a Ray
+    worker's parent is Ray's raylet, not the sweep driver, so it watches the driver's pid."""
+    import threading
+    import time
+
+    def alive() -> bool:
+        try:
+            os.kill(driver, 0)
+        except ProcessLookupError:
+            return False
+        except PermissionError:  # exists, owned by someone else
+            return True
+        return True
+
+    def watch() -> None:
+        while alive():
+            time.sleep(poll_s)
+        os._exit(1)
+
+    threading.Thread(target=watch, name="mcec-driver-watchdog", daemon=True).start()
+
+
+def guarded_run(fn: RunFn, driver: int | None, spec: RunSpec, root: str) -> RunOutcome:
+    """``fn(spec, root)``, under :func:`die_with_driver` when ``driver`` is a local pid (a Ray
+    task)."""
+    if driver is not None:
+        die_with_driver(driver)
+    return fn(spec, root)
+
+
 class LocalBackend:
     """A ``ProcessPoolExecutor`` with the ``spawn`` context.
 
@@ -148,8 +179,10 @@ class RayBackend:
             else:
                 ray.init(address=self.address)
         try:
-            remote = ray.remote(num_cpus=self.num_cpus, max_retries=self.max_retries)(fn)
-            refs = {remote.remote(*task): i for i, task in enumerate(tasks)}
+            # A local Ray's workers outlive a killed driver for tens of seconds: they watch it.
+            driver = os.getpid() if self.address is None else None
+            remote = ray.remote(num_cpus=self.num_cpus, max_retries=self.max_retries)(guarded_run)
+            refs = {remote.remote(fn, driver, *task): i for i, task in enumerate(tasks)}
             pending = list(refs)
             while pending:
                 ready, pending = ray.wait(pending, num_returns=1)
