@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
+from typing import Any
 
 import pytest
 import torch
@@ -190,13 +192,29 @@ def test_a_cut_csv_row_is_dropped_on_resume(trained: Trainer) -> None:
 
 
 def test_divergence_stops_with_a_message(tmp_path: Path, env_cfg: EnvConfig) -> None:
+    # The learning rates and reward scale are bounded (1, 1e6), and within the bounds this tiny
+    # run stays finite: a reward that turns to NaN stands in for a run that diverges.
     from mcec.algos.trainer import TrainingDiverged
 
-    cfg = tiny_cfg(episodes=8, actor_lr=1e6, critic_lr=1e6, reward_scale=1e300,
-                   checkpoint_interval=2, eval_interval=0)
-    tr = Trainer(cfg, bssn_factory(env_cfg), tmp_path / "run", env_cfg)
+    base = bssn_factory(env_cfg)
+
+    def poisoned(n: int) -> Any:
+        env = base(n)
+        step, calls = env.step, {"n": 0}
+
+        def nan_rewards(actions: Any) -> Any:
+            calls["n"] += 1
+            obs, rewards, term, trunc, infos = step(actions)
+            return obs, rewards * (math.nan if calls["n"] > 30 else 1.0), term, trunc, infos
+
+        env.step = nan_rewards  # type: ignore[method-assign]
+        return env
+
+    cfg = tiny_cfg(episodes=8, checkpoint_interval=2, eval_interval=0)
+    tr = Trainer(cfg, poisoned, tmp_path / "run", env_cfg)
     with pytest.raises(TrainingDiverged, match=r"not finite .*lower the learning rates"):
         tr.train()
+    assert list_checkpoints(tmp_path / "run" / "checkpoints")  # the last good one is kept
 
 
 @pytest.mark.parametrize("fail", ["fsync", "replace"])
