@@ -133,6 +133,7 @@ spec:
     prior:
       algo: maddpg
       episodes: 0
+  pretrained: {}
   tuned:
   - ../tuned/paper-avg_residual_energy_j.yaml
   hypothesis:
