@@ -96,6 +96,7 @@ def _step_range(
     dy = np.empty((m, n))
     d2 = np.empty((m, n))
     charge = np.zeros(n)
+    pen = np.empty(n)
     colliding = np.empty(m, dtype=np.bool_)
     v = np.empty(3)
     dep_dx = np.empty(m)
@@ -150,6 +151,9 @@ def _step_range(
             for c in range(3):
                 uav_pos[b, j, c] = new_pos[j, c]
         # -- charging: eq. (1), one-to-one (section 3.1)
+        # needy nodes (alive, below the request threshold) cost 0, others inf: a branch-free min
+        for i in range(n):
+            pen[i] = 0.0 if alive[b, i] and energy[b, i] < p[P_NEEDY] else np.inf
         needy_sum = 0.0
         for j in range(m):
             best = np.inf
@@ -165,8 +169,7 @@ def _step_range(
                 if dd < best:
                     best = dd
                     arg = i
-                if alive[b, i] and energy[b, i] < p[P_NEEDY] and dd < needy:
-                    needy = dd
+                needy = min(needy, dd + pen[i])
             if needy < np.inf:
                 needy_sum += math.sqrt(needy)
             nearest[j] = arg
