@@ -5,19 +5,32 @@ running it from two worktrees, alternating (docs/performance.md, 'The needy-dist
     PYTHONPATH=WORKTREE/src .venv/bin/python scripts/bench_core_step.py LABEL
 """
 
-import time, numpy as np, sys
+from __future__ import annotations
+
+import sys
+import time
+
+import numpy as np
+
 import mcec
 from mcec.sim.core import BatchedCore
-cfg = mcec.load_env_config("paper")
-b = 1024
-core = BatchedCore(cfg, b, backend="numba")
-core.seed(list(range(b))); core.reset()
-rng = np.random.default_rng(0)
-a = rng.uniform(-1, 1, size=(b, 3, 3))
-for _ in range(20): core.step(a)
-best = []
-for rep in range(5):
-    t = time.perf_counter()
-    for _ in range(50): core.step(a)
-    best.append((time.perf_counter() - t) / 50)
-print(sys.argv[1], "ms/step", [round(x*1e3, 3) for x in best], "min", round(min(best)*1e3, 3))
+
+
+def main(label: str, b: int = 1024) -> None:
+    core = BatchedCore(mcec.load_env_config("paper"), b, backend="numba")
+    core.seed(list(range(b)))
+    core.reset()
+    a = np.random.default_rng(0).uniform(-1, 1, size=(b, 3, 3))
+    for _ in range(20):
+        core.step(a)
+    times = []
+    for _ in range(5):
+        t = time.perf_counter()
+        for _ in range(50):
+            core.step(a)
+        times.append((time.perf_counter() - t) / 50)
+    print(label, "ms/step", [round(x * 1e3, 3) for x in times], "min", round(min(times) * 1e3, 3))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1] if len(sys.argv) > 1 else "this")
