@@ -4,6 +4,8 @@ inside the action bounds."""
 
 from __future__ import annotations
 
+from typing import Any
+
 import pytest
 import torch
 from torch import nn
@@ -53,23 +55,28 @@ def seq_params(seq: nn.Sequential) -> list[torch.Tensor]:
 def test_batched_update_equals_per_agent_loop() -> None:
     """Three MADDPG updates of the stacked learner and of M separate modules agree."""
     c = cfg(action_reg=0.0, grad_clip_norm=0.5)
-    ours = learner(c)
-    loop = LoopMADDPG(c, SPEC, shared_targets=False)
+    assert_updates_agree(learner(c), LoopMADDPG(c, SPEC, shared_targets=False), seed=5)
+
+
+def assert_updates_agree(ours: Learner, loop: Any, seed: int) -> None:
+    """Start ``loop`` (per-agent modules: actors, actor_t, critics, critic_t) from the stacked
+    learner's weights, run three updates of both on the same batches, and compare every
+    network."""
+    nets = (("actor", "actors"), ("actor_target", "actor_t"), ("critic", "critics"),
+            ("critic_target", "critic_t"))
     for j in range(SPEC.num_agents):
-        copy_into(ours.actor.mlp.net, j, loop.actors[j])
-        copy_into(ours.actor_target.mlp.net, j, loop.actor_t[j])
-        copy_into(ours.critic.mlp.net, j, loop.critics[j])
-        copy_into(ours.critic_target.mlp.net, j, loop.critic_t[j])
-    gen = torch.Generator().manual_seed(5)
+        for mine, theirs in nets:
+            copy_into(getattr(ours, mine).mlp.net, j, getattr(loop, theirs)[j])
+    gen = torch.Generator().manual_seed(seed)
     for _ in range(3):
         batch = random_batch(SPEC, 64, gen)
         ours.update(batch)
         loop.update(batch)
     for j in range(SPEC.num_agents):
-        for mine, theirs in ((ours.actor, loop.actors[j]), (ours.critic, loop.critics[j]),
-                             (ours.actor_target, loop.actor_t[j]),
-                             (ours.critic_target, loop.critic_t[j])):
-            for a, b in zip(params_of(mine.mlp.net, j), seq_params(theirs), strict=True):
+        for mine, theirs in nets:
+            pairs = zip(params_of(getattr(ours, mine).mlp.net, j),
+                        seq_params(getattr(loop, theirs)[j]), strict=True)
+            for a, b in pairs:
                 torch.testing.assert_close(a, b, rtol=1e-5, atol=1e-6)
 
 
@@ -258,20 +265,4 @@ class LoopIDDPG:
 def test_iddpg_update_equals_independent_learners() -> None:
     """Three IDDPG updates of the stacked learner and of M independent DDPG learners agree."""
     c = cfg(algo="iddpg", action_reg=0.0, grad_clip_norm=0.5)
-    ours = learner(c)
-    loop = LoopIDDPG(c)
-    for j in range(SPEC.num_agents):
-        copy_into(ours.actor.mlp.net, j, loop.actors[j])
-        copy_into(ours.actor_target.mlp.net, j, loop.actor_t[j])
-        copy_into(ours.critic.mlp.net, j, loop.critics[j])
-        copy_into(ours.critic_target.mlp.net, j, loop.critic_t[j])
-    gen = torch.Generator().manual_seed(6)
-    for _ in range(3):
-        batch = random_batch(SPEC, 64, gen)
-        ours.update(batch)
-        loop.update(batch)
-    for j in range(SPEC.num_agents):
-        for mine, theirs in ((ours.actor, loop.actors[j]), (ours.critic, loop.critics[j]),
-                             (ours.critic_target, loop.critic_t[j])):
-            for a, b in zip(params_of(mine.mlp.net, j), seq_params(theirs), strict=True):
-                torch.testing.assert_close(a, b, rtol=1e-5, atol=1e-6)
+    assert_updates_agree(learner(c), LoopIDDPG(c), seed=6)

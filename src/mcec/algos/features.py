@@ -26,6 +26,7 @@ from numpy.typing import NDArray
 from torch import Tensor, nn
 
 from mcec.config import EnvConfig
+from mcec.sim.observation import HEAD_DEPOT
 
 NODE_FEATURES = ("reach_x", "reach_y", "dx", "dy", "dist", "energy", "age")
 """Per selected node: the velocity command that reaches it, (dx, dy) / max(dist, reach), then
@@ -230,8 +231,8 @@ class NodeFeatures(nn.Module):
                            charging[..., None]], dim=-1)
         mates = torch.cat([team, (team * self.fine).clamp(-1.0, 1.0)], dim=-1)
         own = obs[..., : self.head]
-        if self.head < 7:
-            own = torch.cat([own, own.new_zeros(*lead, 7 - self.head)], dim=-1)
+        if self.head < HEAD_DEPOT:
+            own = torch.cat([own, own.new_zeros(*lead, HEAD_DEPOT - self.head)], dim=-1)
         return own, nodes, mates.reshape(*lead, -1, len(TEAM_FEATURES))
 
     def reach_rows(self, features: Tensor) -> Tensor:

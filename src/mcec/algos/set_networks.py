@@ -29,9 +29,11 @@ from torch import Tensor, nn
 from mcec.algos.config import DEFAULT_PRIOR_WEIGHTS
 from mcec.algos.features import SET_NODE_FEATURES, TEAM_FEATURES, NodeFeatures, preimage_rows
 from mcec.algos.networks import _ACTIVATIONS, StackedLinear, StackedMLP, pointer_weights
+from mcec.sim.observation import HEAD_DEPOT
 
-OWN = 7
-"""Own entries of the set view: position (3), battery (1), nearest depot (3)."""
+OWN = HEAD_DEPOT
+"""Own entries of the set view: position (3), battery (1), nearest depot (3; zeros without
+depots, see :meth:`mcec.algos.features.NodeFeatures.set_view`)."""
 DEAD_LOGIT = 1e4
 """Subtracted from a dead node's pointer logit: exp(-1e4) is 0, so it gets no weight."""
 

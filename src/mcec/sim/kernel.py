@@ -17,6 +17,7 @@ from typing import Any
 
 import numpy as np
 
+from mcec.sim.observation import HEAD_BASE, HEAD_DEPOT
 from mcec.sim.rng import GOLDEN
 
 try:
@@ -49,10 +50,6 @@ PROCESS_CODE = {"ou": 0, "constant": 1, "iid": 2, "bursty": 3}
 NUM_METRICS = 17
 M_SAFETY = 14
 M_NEEDY = 16
-# Observation entries before the node block (mcec.sim.observation.head_dim): own position and
-# battery, then the nearest depot's offset and distance only where depots exist.
-HEAD_BASE = 4
-HEAD_DEPOT = 7
 
 
 def _mix64(x: Any) -> Any:

@@ -11,12 +11,16 @@ from mcec.sim.state import EnvState
 
 SQRT_HALF = 0.7071067811865476
 """1 / sqrt 2: the depot distance is scaled by the area's diagonal."""
+HEAD_BASE = 4
+"""Entries before the node block: own position (3), battery (1)."""
+HEAD_DEPOT = 7
+"""The same where depots exist, with the nearest depot's offset and distance (3)."""
 
 
 def head_dim(cfg: EnvConfig) -> int:
-    """Entries before the node block: own position (3), battery (1), then the nearest depot (3)
-    only where depots exist (eq. 11 has none)."""
-    return 7 if cfg.depot_positions else 4
+    """Entries before the node block: :data:`HEAD_DEPOT` where depots exist, else
+    :data:`HEAD_BASE` (eq. 11 has no depot)."""
+    return HEAD_DEPOT if cfg.depot_positions else HEAD_BASE
 
 
 def observation_layout(cfg: EnvConfig) -> dict[str, slice]:
@@ -98,7 +102,7 @@ def observe(
     np.multiply(state.uav_pos, np.array((inv_l, inv_l, 1.0 / z_scale(cfg))), out=out[..., 0:3])
     np.multiply(state.battery, 1.0 / cfg.uav.battery_j, out=out[..., 3])
     h = head_dim(cfg)
-    if h == 7:
+    if h == HEAD_DEPOT:
         if depot is None:
             depot = nearest_depot(state.uav_pos, np.array(cfg.depot_positions, dtype=np.float64))
         np.multiply(depot[0], inv_l, out=out[..., 4])

@@ -192,8 +192,8 @@ def needy_distance(dist2: F, energy_j: F, alive: Bool, threshold_j: float) -> F:
         dist2: (B, M, N) squared UAV-node ground distances, m^2; energy_j, alive: (B, N).
     """
     needy = alive & (energy_j < threshold_j)  # (B, N)
-    d2 = np.where(needy[:, None, :], dist2, np.inf).min(axis=2)  # (B, M)
-    return np.where(np.isfinite(d2), np.sqrt(np.where(np.isfinite(d2), d2, 0.0)), 0.0).mean(axis=1)
+    d2 = np.where(needy[:, None, :], dist2, np.inf).min(axis=2)  # (B, M), inf: none needy
+    return np.sqrt(np.where(np.isfinite(d2), d2, 0.0)).mean(axis=1)
 
 
 def nearest_depot(uav_xy: F, depots: F) -> tuple[F, F, F]:
