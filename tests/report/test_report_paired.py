@@ -82,3 +82,33 @@ def test_the_hypothesis_baseline_gets_a_paired_row() -> None:
     plain = paired_frame(Group("g", pd.DataFrame(), None, episodes=frame),
                          (("avg_residual_energy_j", "Avg (J)", 1.0),))
     assert list(plain["heuristic"]) == ["njnp"]
+
+
+def test_grid_sweeps_get_a_paired_table_per_point_from_that_points_runs(tmp_path) -> None:
+    """Two grid points, each with its own idle run and two learned seeds: each point's paired
+    row uses its own episodes only (the values differ by point, so mixing them would show)."""
+    from mcec.report.scaling import grid_paired
+
+    index = []
+    for radius, offset in ((30.0, 100.0), (10.0, 0.0)):
+        runs = [("idle", "heuristic", None, [0.0] * 4),
+                ("maddpg", "learned", 0, [offset + 1] * 4),
+                ("maddpg", "learned", 1, [offset + 3] * 4)]
+        for method, kind, seed, values in runs:
+            run_id = f"{method}-{seed}-{int(radius)}"
+            ev = tmp_path / run_id / "eval"
+            ev.mkdir(parents=True)
+            pd.DataFrame([{"layout": lay, "seed": s, "episode": e, "energy_delivered_j": v}
+                          for (lay, s, e), v in zip(EPISODES, values, strict=True)]
+                         ).to_csv(ev / "episodes.csv", index=False)
+            index.append({"run_id": run_id, "method": method, "kind": kind, "seed": seed,
+                          "status": "done", "path": str(tmp_path / run_id), "sweep": "g",
+                          "charging.radius_m": radius})
+    hyp = {"claim": "c", "metric": "energy_delivered_j", "baseline": "idle"}
+    man = {"_key": "g", "grid": {"charging.radius_m": [30.0, 10.0]},
+           "spec": {"hypothesis": hyp}}
+    long = grid_paired(man, pd.DataFrame(index))
+    vs_idle = long[(long["heuristic"] == "idle") & (long["metric"] == "energy_delivered_j")]
+    got = dict(zip(vs_idle["point"], vs_idle["diff"], strict=True))
+    assert got == pytest.approx({"charging.radius_m = 30": 102.0, "charging.radius_m = 10": 2.0})
+    assert set(vs_idle["n_seeds"]) == {2} and set(vs_idle["n_episodes"]) == {4}

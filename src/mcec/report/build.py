@@ -33,7 +33,7 @@ from mcec.report.figures import (
     fig6_training,
 )
 from mcec.report.html import to_html
-from mcec.report.scaling import scaling_figure, tradeoff_figure
+from mcec.report.scaling import grid_paired, scaling_figure, tradeoff_figure
 from mcec.report.tables import (
     EXTRA_METRICS,
     PAIRED_NOTE,
@@ -176,6 +176,7 @@ def _scaling_blocks(root: Path, index: pd.DataFrame, out: Path) -> list[Block]:
         key = str(man["_key"])
         kind = "Scenarios" if "preset" in man["spec"]["grid"] else "Scaling"
         blocks.append(Heading(f"{kind}: sweep {key}"))
+        blocks += hypothesis_blocks(man)
         train_env = man["spec"].get("train_env") or {}
         if train_env:
             flat = ", ".join(f"{k} = {v}" for k, v in flatten(train_env).items())
@@ -186,6 +187,7 @@ def _scaling_blocks(root: Path, index: pd.DataFrame, out: Path) -> list[Block]:
         blocks += _img(fig)
         if not trade.empty:
             trade.to_csv(out / f"tradeoff-{key.replace('/', '_')}.csv", index=False)
+        blocks += _grid_paired_blocks(man, index, out)
         for axis in man["grid"]:
             if axis == "preset":
                 blocks += _scenario_blocks(key, [str(p) for p in man["spec"]["grid"]["preset"]],
@@ -211,6 +213,26 @@ def _scaling_blocks(root: Path, index: pd.DataFrame, out: Path) -> list[Block]:
                                 for k, lab in SCALING_EXTRA if k in r.index}})
             blocks.append(Table(f"{key}: against {axis}", pd.DataFrame(rows)))
     return blocks
+
+
+def _grid_paired_blocks(man: dict[str, Any], index: pd.DataFrame, out: Path) -> list[Block]:
+    """The paired table of :func:`_group_blocks`, at every grid point of the sweep."""
+    key = str(man["_key"])
+    long = grid_paired(man, index)
+    if long.empty:
+        return []
+    long.to_csv(out / f"paired-{key.replace('/', '_')}.csv", index=False)
+    labels = labels_of(index)
+    metrics = paired_metrics(Group(key, index, man))  # the hypothesis's metric first
+    shown = []
+    for point, g in long.groupby("point", sort=False):
+        shown.append(paired_display(g, labels, metrics).assign(**{"Grid point": point}))
+    frame = pd.concat(shown, ignore_index=True)
+    frame = frame[["Grid point", *[c for c in frame.columns if c != "Grid point"]]]
+    return [Table(f"{key}: learned methods against the best heuristics and the hypothesis's "
+                  "baseline, paired on the same episodes, at each grid point", frame,
+                  PAIRED_NOTE + " Each grid point's runs only: its own environment, its own "
+                  "heuristic runs.")]
 
 
 def _scenario_blocks(key: str, presets: list[str], index: pd.DataFrame, out: Path

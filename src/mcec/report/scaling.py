@@ -11,7 +11,7 @@ import pandas as pd
 
 from mcec.experiments.results import load_frames
 from mcec.report import style
-from mcec.report.data import labels_of
+from mcec.report.data import Group, labels_of
 from mcec.report.figures import FigureFile, new_figure, save
 from mcec.report.stats import describe, units
 
@@ -134,3 +134,36 @@ def tradeoff_figure(manifest: dict[str, Any], index: pd.DataFrame, out_dir: Path
                "; points of a method are joined in order of their average energy. Error bars "
                "±1 std over training seeds (learned) or held-out episodes (heuristics).")
     return FigureFile(stem, f"Trade-off: {name}", caption, png, pdf), st
+
+
+def point_groups(manifest: dict[str, Any], index: pd.DataFrame) -> list[tuple[str, Group]]:
+    """One :class:`Group` per grid point of the sweep (its runs at that point, the sweep's
+    manifest, so its hypothesis), labelled as "key = value, ...", in grid order."""
+    name = str(manifest["_key"])
+    keys = list(manifest.get("grid", []))
+    sub = index[index["sweep"] == name]
+    if sub.empty or not keys or any(k not in sub for k in keys):
+        return []
+    out = []
+    for values, rows in sub.groupby(keys, sort=False, dropna=False):
+        vals = values if isinstance(values, tuple) else (values,)
+        point = ", ".join(f"{k} = {_label(v)}" for k, v in zip(keys, vals, strict=True))
+        if (rows["status"] == "done").any():
+            out.append((point, Group(f"{name} at {point}", rows, manifest).load()))
+    return out
+
+
+def grid_paired(manifest: dict[str, Any], index: pd.DataFrame) -> pd.DataFrame:
+    """:func:`mcec.report.tables.paired_frame` at every grid point of the sweep, on the
+    point's own episodes (a grid that changes the physics has heuristics per point), with a
+    ``point`` column; empty where no point has a learned method."""
+    from mcec.report.tables import paired_frame, paired_metrics
+
+    frames = []
+    for point, group in point_groups(manifest, index):
+        if group.episodes.empty or not (group.episodes["kind"] == "learned").any():
+            continue
+        f = paired_frame(group, paired_metrics(group))
+        if not f.empty:
+            frames.append(f.assign(point=point))
+    return pd.concat(frames, ignore_index=True) if frames else pd.DataFrame()
