@@ -14,7 +14,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "algos"))
 
-from regression_pins import PIN_FILE, PINS, run_pin  # noqa: E402
+from regression_pins import PIN_FILE, PINS, run_pin
 
 
 def main() -> None:

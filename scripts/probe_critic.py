@@ -32,7 +32,7 @@ from mcec.algos.trainer import make_features
 from mcec.config import EnvConfig
 from mcec.envs.vector import BSSNVecEnv
 from mcec.evaluation import VALIDATION_START, eval_seeds
-from mcec.policies.base import make_policy
+from mcec.policies.registry import make_policy
 
 
 def main() -> None:

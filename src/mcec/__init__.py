@@ -4,8 +4,7 @@ from typing import Any
 
 from mcec.config import ConfigError, EnvConfig, load_env_config
 from mcec.envs import BSSNParallelEnv, BSSNVecEnv, make_env, make_vec_env
-
-__version__ = "0.1.0"
+from mcec.version import __version__
 
 
 def __getattr__(name: str) -> Any:

@@ -10,8 +10,8 @@ import importlib
 import os
 import sys
 
-from mcec import __version__
 from mcec.config import ConfigError
+from mcec.version import __version__
 
 COMMANDS = ("demo", "bench", "evaluate", "tune", "train", "sweep", "reproduce", "report",
             "archive")

@@ -17,11 +17,11 @@ from mcec.algos.features import (
     NodeFeatures,
     hover_deadzone,
     hover_preimage,
+    make_features,
     node_potential,
 )
 from mcec.algos.learner import Learner
 from mcec.algos.spec import AgentSpec
-from mcec.algos.trainer import make_features
 from mcec.config import EnvConfig, load_env_config
 from mcec.envs.vector import BSSNVecEnv
 from mcec.sim.observation import observation_dim, observation_layout
@@ -288,7 +288,7 @@ def test_loaded_policy_acts_as_the_trainer_s_actor(tmp_path: Path, env_cfg: EnvC
 
 def test_warmup_controller_plays_and_guided_envs_keep_playing(tmp_path: Path,
                                                              env_cfg: EnvConfig) -> None:
-    from mcec.policies.base import make_policy
+    from mcec.policies.registry import make_policy
 
     envs: list[RecordingEnv] = []
 

@@ -229,7 +229,7 @@ def test_fixed_length_policy_still_refuses_another_size(tmp_path: Path) -> None:
 
 def _learner(cfg: TrainConfig, env_cfg: EnvConfig) -> Learner:
     """The learner of ``cfg`` for M = 3 UAVs on ``env_cfg``, features built for it."""
-    from mcec.algos.trainer import make_features
+    from mcec.algos.features import make_features
 
     spec = AgentSpec(3, observation_dim(env_cfg), 3, state_dim(env_cfg))
     return Learner(cfg, spec, torch.Generator().manual_seed(0),

@@ -20,6 +20,8 @@ method changes: the env, its observations and its rewards stay those of ``config
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 import torch
 from numpy.typing import NDArray
@@ -27,6 +29,9 @@ from torch import Tensor, nn
 
 from mcec.config import EnvConfig
 from mcec.sim.observation import HEAD_DEPOT
+
+if TYPE_CHECKING:
+    from mcec.algos.config import TrainConfig
 
 NODE_FEATURES = ("reach_x", "reach_y", "dx", "dy", "dist", "energy", "age")
 """Per selected node: the velocity command that reaches it, (dx, dy) / max(dist, reach), then
@@ -257,3 +262,18 @@ class NodeFeatures(nn.Module):
                 picked = torch.gather(rows, -2, idx.unsqueeze(-1).expand(*idx.shape, width))
                 parts.append(picked.reshape(*lead, k * width))
         return torch.cat(parts, dim=-1)
+
+
+def make_features(cfg: TrainConfig, env_cfg: EnvConfig | None) -> NodeFeatures | None:
+    """The actors' input transform of ``cfg.features`` on this env (None for ``raw``)."""
+    if cfg.uses_bssn_transforms and env_cfg is None:
+        raise ValueError("hover_deadzone, features.kind=egocentric or set, warmup_controller and "
+                         "node_shaping need the BSSN env config; on other envs leave them off "
+                         "(0, raw, null, 0)")
+    if cfg.features.kind == "raw" or env_cfg is None:
+        return None
+    est = cfg.features.energy_estimate
+    if cfg.features.kind == "set":  # the set view reads every node: nothing is listed
+        return NodeFeatures.for_env(env_cfg, 0, 0, energy_estimate=est)
+    return NodeFeatures.for_env(env_cfg, cfg.features.k_nearest, cfg.features.k_neediest,
+                                energy_estimate=est)

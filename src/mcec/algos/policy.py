@@ -19,7 +19,7 @@ from mcec.algos.checkpoint import (
     run_folder,
 )
 from mcec.algos.config import TrainConfig
-from mcec.algos.features import hover_deadzone
+from mcec.algos.features import hover_deadzone, make_features
 from mcec.algos.models import AnyActor, make_actor
 from mcec.algos.spec import AgentSpec
 from mcec.config import EnvConfig
@@ -76,7 +76,6 @@ def actor_from_payload(payload: dict[str, Any], env_cfg: EnvConfig | None = None
     Another ``env_cfg`` is for set networks (``features.kind: set``), whose weights fit any N
     and M: the actor is then built for that environment's layout.
     """
-    from mcec.algos.trainer import make_features
 
     cfg = TrainConfig.model_validate(payload["config"]["train"])
     if env_cfg is None:

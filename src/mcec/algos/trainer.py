@@ -40,7 +40,7 @@ from mcec.algos.checkpoint import (
 from mcec.algos.config import TrainConfig
 from mcec.algos.diagnostics import q_calibration
 from mcec.algos.evaluate import evaluate_bssn, held_out_seeds, run_episodes, summarize
-from mcec.algos.features import NodeFeatures, hover_deadzone, hover_preimage, node_potential
+from mcec.algos.features import hover_deadzone, hover_preimage, make_features, node_potential
 from mcec.algos.guards import (
     TrainingDiverged,
     check_buffer_memory,
@@ -57,6 +57,7 @@ from mcec.algos.spec import AgentSpec, VecEnv, fingerprint_mismatch, space_finge
 from mcec.algos.threads import configure_threads
 from mcec.config import EnvConfig
 from mcec.policies.base import Policy
+from mcec.version import __version__
 
 EnvFactory = Callable[[int], VecEnv]
 STAT_KEYS = ("critic_loss", "actor_loss", "q", "q_target", "cql_gap", "prior_kl")
@@ -69,21 +70,6 @@ def bssn_factory(env_cfg: EnvConfig) -> EnvFactory:
     from mcec.envs.vector import BSSNVecEnv
 
     return lambda n: BSSNVecEnv(env_cfg, n)
-
-
-def make_features(cfg: TrainConfig, env_cfg: EnvConfig | None) -> NodeFeatures | None:
-    """The actors' input transform of ``cfg.features`` on this env (None for ``raw``)."""
-    if cfg.uses_bssn_transforms and env_cfg is None:
-        raise ValueError("hover_deadzone, features.kind=egocentric or set, warmup_controller and "
-                         "node_shaping need the BSSN env config; on other envs leave them off "
-                         "(0, raw, null, 0)")
-    if cfg.features.kind == "raw" or env_cfg is None:
-        return None
-    est = cfg.features.energy_estimate
-    if cfg.features.kind == "set":  # the set view reads every node: nothing is listed
-        return NodeFeatures.for_env(env_cfg, 0, 0, energy_estimate=est)
-    return NodeFeatures.for_env(env_cfg, cfg.features.k_nearest, cfg.features.k_neediest,
-                                energy_estimate=est)
 
 
 def round_seed(seed: int, round_index: int, num_envs: int) -> int:
@@ -154,7 +140,7 @@ class Trainer:
         self.noise = ExplorationNoise(cfg.noise, shape, total, np.random.default_rng(s_noise))
         self.guide: Policy | None = None
         if cfg.warmup_controller is not None:
-            from mcec.policies.base import make_policy
+            from mcec.policies.registry import make_policy
 
             self.guide = make_policy(cfg.warmup_controller)
         self.episodes = self.env_steps = self.rounds = self.learn_steps = self.updates = 0
@@ -420,8 +406,6 @@ class Trainer:
     def state_dict(self, with_buffer: bool | None = None) -> dict[str, Any]:
         """Everything needed to continue exactly (see :mod:`mcec.algos.checkpoint`)."""
         with_buffer = self.cfg.save_buffer if with_buffer is None else with_buffer
-        import mcec
-
         return {
             "config": {"train": self.cfg.model_dump(mode="json"),
                        "env": self.env_cfg.model_dump(mode="json") if self.env_cfg else None},
@@ -437,7 +421,7 @@ class Trainer:
                          "best_score": list(self.best_score) if self.best_score else None},
             "last_eval": dict(self.last_eval),
             "buffer": self.buffer.state_dict() if with_buffer else None,
-            "versions": {"mcec": str(mcec.__version__), "torch": str(torch.__version__)},
+            "versions": {"mcec": __version__, "torch": str(torch.__version__)},
         }
 
     def load_state_dict(self, d: dict[str, Any], source: object = "checkpoint") -> None:

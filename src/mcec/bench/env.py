@@ -31,9 +31,9 @@ def core_rate(num_envs: int, seconds: float, backend: str = "auto") -> float:
 
 def vec_rate(num_envs: int, seconds: float) -> float:
     """Agent-steps/s of :class:`mcec.envs.BSSNVecEnv` (validation, autoreset, global state)."""
-    import mcec
+    from mcec.envs import make_vec_env
 
-    env = mcec.make_vec_env(num_envs, "paper")
+    env = make_vec_env(num_envs, "paper")
     env.reset(seed=0)
     acts = np.random.default_rng(0).uniform(-1, 1, size=(64, num_envs, env.num_agents, 3))
     k = [0]
@@ -47,9 +47,9 @@ def vec_rate(num_envs: int, seconds: float) -> float:
 
 def parallel_rate(seconds: float) -> float:
     """Agent-steps/s of the PettingZoo adapter ``mcec.make_env()`` (resetting when done)."""
-    import mcec
+    from mcec.envs import make_env
 
-    env = mcec.make_env()
+    env = make_env()
     env.reset(seed=0)
     rng = np.random.default_rng(0)
     acts = [{a: rng.uniform(-1, 1, 3).astype(np.float32) for a in env.possible_agents}

@@ -1,7 +1,7 @@
 """Configuration: typed frozen models, presets and dotted overrides."""
 
+from mcec.config.errors import ConfigError
 from mcec.config.loader import (
-    ConfigError,
     apply_overrides,
     available_presets,
     build,

@@ -11,13 +11,10 @@ from typing import Any, TypeVar
 import yaml
 from pydantic import BaseModel, ValidationError
 
+from mcec.config.errors import ConfigError
 from mcec.config.schema import EnvConfig
 
 M = TypeVar("M", bound=BaseModel)
-
-
-class ConfigError(ValueError):
-    """An invalid configuration value or key. The message names the dotted field."""
 
 
 def preset_dirs() -> list[Path]:

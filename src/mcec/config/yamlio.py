@@ -15,7 +15,7 @@ from typing import Any
 
 import yaml
 
-from mcec.config.loader import ConfigError
+from mcec.config.errors import ConfigError
 
 MAX_EXPANDED_NODES = 100_000
 """Nodes a document may hold once its aliases are expanded; the configs have a few hundred."""

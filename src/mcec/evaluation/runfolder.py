@@ -23,13 +23,13 @@ from typing import Any
 import pandas as pd
 import yaml
 
-from mcec import __version__
 from mcec.config import EnvConfig
 from mcec.evaluation.harness import EvalResult
 from mcec.evaluation.report import REPORT_METRICS
 from mcec.evaluation.seeds import EVAL_SEED_BASE, LAYOUT_TEST_BASE
 from mcec.evaluation.stats import summary_table
 from mcec.sim.core import EPISODE_METRICS
+from mcec.version import __version__
 
 
 def _held(episodes: pd.DataFrame) -> tuple[pd.Series, pd.Series]:

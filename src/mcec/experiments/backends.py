@@ -22,7 +22,7 @@ from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wai
 from concurrent.futures.process import BrokenProcessPool
 from typing import Protocol
 
-from mcec.experiments.runner import RunOutcome, failed_outcome
+from mcec.experiments.outcome import RunOutcome, failed_outcome
 from mcec.experiments.spec import RunSpec
 
 Task = tuple[RunSpec, str]

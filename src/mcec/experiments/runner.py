@@ -18,7 +18,7 @@ import shutil
 import time
 import traceback
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -26,6 +26,7 @@ import yaml
 
 from mcec.experiments import runfolder as rf
 from mcec.experiments.expand import SweepRun, expand, load_sweep
+from mcec.experiments.outcome import RunOutcome
 from mcec.experiments.spec import RunSpec, SweepSpec
 
 if TYPE_CHECKING:
@@ -33,23 +34,6 @@ if TYPE_CHECKING:
 
 HEADLINE = ("episode_reward", "avg_residual_energy_j", "throughput_kbps", "survival_rate",
             "dead_nodes")
-
-
-@dataclass(frozen=True)
-class RunOutcome:
-    """What became of one run. ``status``: done, skipped (already done), failed."""
-
-    run_id: str
-    method: str
-    seed: int | None
-    status: str
-    wall_s: float = 0.0
-    error: str | None = None
-    metrics: dict[str, float] = field(default_factory=dict)
-
-
-def failed_outcome(run: RunSpec, error: str) -> RunOutcome:
-    return RunOutcome(run.run_id, run.method, run.seed, "failed", error=error)
 
 
 RUN_PACKAGES = ("mcec", "numpy", "torch", "numba", "pandas", "scipy", "scikit-learn")
