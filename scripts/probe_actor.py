@@ -23,11 +23,11 @@ import numpy as np
 import torch
 
 from mcec.algos.checkpoint import load_checkpoint
+from mcec.algos.features import make_features
 from mcec.algos.models import make_actor
 from mcec.algos.policy import LearnedPolicy, actor_from_payload
 from mcec.algos.set_networks import SetActor
 from mcec.algos.spec import AgentSpec
-from mcec.algos.trainer import make_features
 from mcec.commands.train import resolve_configs
 from mcec.config import ConfigError, EnvConfig, parse_overrides
 from mcec.envs.vector import BSSNVecEnv

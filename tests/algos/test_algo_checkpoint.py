@@ -194,7 +194,7 @@ def test_a_cut_csv_row_is_dropped_on_resume(trained: Trainer) -> None:
 def test_divergence_stops_with_a_message(tmp_path: Path, env_cfg: EnvConfig) -> None:
     # The learning rates and reward scale are bounded (1, 1e6), and within the bounds this tiny
     # run stays finite: a reward that turns to NaN stands in for a run that diverges.
-    from mcec.algos.trainer import TrainingDiverged
+    from mcec.algos.guards import TrainingDiverged
 
     base = bssn_factory(env_cfg)
 

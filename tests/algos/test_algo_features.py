@@ -22,6 +22,7 @@ from mcec.algos.features import (
 )
 from mcec.algos.learner import Learner
 from mcec.algos.spec import AgentSpec
+from mcec.algos.wrappers import NodeShaping
 from mcec.config import EnvConfig, load_env_config
 from mcec.envs.vector import BSSNVecEnv
 from mcec.sim.observation import observation_dim, observation_layout
@@ -186,18 +187,24 @@ def test_node_potential_hand_computed() -> None:
 
 
 def test_shaping_is_gamma_phi_next_minus_phi(tmp_path: Path, env_cfg: EnvConfig) -> None:
-    cfg = tiny_cfg(node_shaping=3.0, gamma=0.9)
-    trainer = Trainer(cfg, bssn_factory(env_cfg), tmp_path / "run", env_cfg)
     env = BSSNVecEnv(env_cfg, 2)
+    shaped = NodeShaping(BSSNVecEnv(env_cfg, 2), env_cfg, 3.0, 0.9, 0.9)
     obs, _ = env.reset(seed=0)
     nxt, *_ = env.step(np.full((2, 3, 3), 0.5))
     lay = observation_layout(env_cfg)
     phi0, phi1 = node_potential(obs, lay, True, 0.9), node_potential(nxt, lay, True, 0.9)
     term = np.array([False, True])
-    got = trainer._shaping(obs, nxt, term)
+    got = shaped.shaping(obs, nxt, term)
     np.testing.assert_allclose(got[0], 0.9 * phi1[0] - phi0[0])
     np.testing.assert_allclose(got[1], -phi0[1])  # after a termination Phi = 0
     assert np.all(phi0 < 0) and not np.allclose(phi0, phi1)
+    # the wrapper adds 3 x that to the env's own reward, from the observations it saw
+    shaped.reset(seed=0)
+    _, r_shaped, term1, _, info = shaped.step(np.full((2, 3, 3), 0.5))
+    env.reset(seed=0)
+    _, r, *_ = env.step(np.full((2, 3, 3), 0.5))
+    np.testing.assert_allclose(r_shaped - r,
+                               3.0 * shaped.shaping(obs, info["final_observation"], term1))
 
 
 def test_features_reject_more_rows_than_nodes() -> None:

@@ -15,10 +15,8 @@ annealing and the update-to-data ratio all use them.
 from __future__ import annotations
 
 import json
-import shutil
 import time
 import warnings
-from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -26,50 +24,36 @@ import numpy as np
 import torch
 import yaml
 
+from mcec.algos import resume
 from mcec.algos.buffer import ReplayBuffer
-from mcec.algos.checkpoint import (
-    BEST,
-    CheckpointError,
-    checkpoint_name,
-    list_checkpoints,
-    load_checkpoint,
-    newest_valid,
-    resolve_checkpoint,
-    save_checkpoint,
-)
+from mcec.algos.checkpoint import BEST, CheckpointError, checkpoint_name, save_checkpoint
 from mcec.algos.config import TrainConfig
 from mcec.algos.diagnostics import q_calibration
 from mcec.algos.evaluate import evaluate_bssn, held_out_seeds, run_episodes, summarize
-from mcec.algos.features import hover_deadzone, hover_preimage, make_features, node_potential
+from mcec.algos.features import make_features
 from mcec.algos.guards import (
     TrainingDiverged,
     check_buffer_memory,
     check_device,
     check_network_memory,
-    check_same_run,
 )
 from mcec.algos.learner import Learner
 from mcec.algos.logger import RunLogger
 from mcec.algos.noise import ExplorationNoise
 from mcec.algos.nstep import NStepAccumulator, Step, Transition
 from mcec.algos.policy import LearnedPolicy
-from mcec.algos.spec import AgentSpec, VecEnv, fingerprint_mismatch, space_fingerprint
+from mcec.algos.resume import EnvFactory, bssn_factory
+from mcec.algos.spec import AgentSpec, fingerprint_mismatch, space_fingerprint
 from mcec.algos.threads import configure_threads
+from mcec.algos.wrappers import Guided, wrap_for_training
 from mcec.config import EnvConfig
-from mcec.policies.base import Policy
 from mcec.version import __version__
 
-EnvFactory = Callable[[int], VecEnv]
+__all__ = ["EnvFactory", "Trainer", "bssn_factory", "round_seed", "selection_score"]
 STAT_KEYS = ("critic_loss", "actor_loss", "q", "q_target", "cql_gap", "prior_kl")
 """Learner statistics logged per round (means over the round's updates)."""
 CALIBRATION_SEEDS = 4
 """Evaluation episodes on which the critic's values are compared with realised returns."""
-
-
-def bssn_factory(env_cfg: EnvConfig) -> EnvFactory:
-    from mcec.envs.vector import BSSNVecEnv
-
-    return lambda n: BSSNVecEnv(env_cfg, n)
 
 
 def round_seed(seed: int, round_index: int, num_envs: int) -> int:
@@ -114,7 +98,8 @@ class Trainer:
                           "(whole rounds)", UserWarning, stacklevel=2)
         configure_threads(cfg.torch_threads)
         check_device(cfg.device)
-        self.env = make_env(cfg.num_envs)
+        self.env = wrap_for_training(make_env(cfg.num_envs), cfg, env_cfg)
+        self.guided = self.env if isinstance(self.env, Guided) else None
         self.spec = AgentSpec.of(self.env)
         check_buffer_memory(cfg, self.spec)
         check_network_memory(cfg, self.spec)
@@ -138,11 +123,6 @@ class Trainer:
         shape = (cfg.num_envs, self.spec.num_agents, self.spec.act_dim)
         total = cfg.episodes * self.episode_steps
         self.noise = ExplorationNoise(cfg.noise, shape, total, np.random.default_rng(s_noise))
-        self.guide: Policy | None = None
-        if cfg.warmup_controller is not None:
-            from mcec.policies.registry import make_policy
-
-            self.guide = make_policy(cfg.warmup_controller)
         self.episodes = self.env_steps = self.rounds = self.learn_steps = self.updates = 0
         self.wall_s = 0.0
         self.last_eval: dict[str, float] = {}
@@ -164,61 +144,24 @@ class Trainer:
     def resume(cls, path: Path, make_env: EnvFactory | None = None,
                progress: bool = False) -> Trainer:
         """Continue a run from its newest checkpoint (``path`` a run folder) or from a given
-        checkpoint file inside ``RUN/checkpoints``."""
-        path = Path(path)
-        folder = path / "checkpoints" if (path / "checkpoints").is_dir() else path
-        if path.is_dir() and not list_checkpoints(folder) and (path / "config.yaml").is_file():
-            return cls._restart(path, make_env, progress)
-        if path.is_dir():
-            ckpt, payload, skipped = newest_valid(folder)
-            for line in skipped:
-                warnings.warn(f"skipped a checkpoint that does not load, resuming from {ckpt.name}:"
-                              f" {line}", RuntimeWarning, stacklevel=2)
-        else:
-            ckpt = resolve_checkpoint(path)
-            payload = load_checkpoint(ckpt, complete=True)
-        run_dir = path if path.is_dir() else ckpt.parent.parent
-        check_same_run(run_dir, ckpt, payload)
-        cfg = TrainConfig.model_validate(payload["config"]["train"])
-        env_data = payload["config"].get("env")
-        env_cfg = EnvConfig.model_validate(env_data) if env_data is not None else None
-        if make_env is None:
-            if env_cfg is None:
-                raise CheckpointError(f"{ckpt}: trained on a non-BSSN env; pass make_env")
-            make_env = bssn_factory(env_cfg)
+        checkpoint file inside ``RUN/checkpoints`` (:mod:`mcec.algos.resume`)."""
+        run_dir, ckpt, payload = resume.locate(Path(path))
+        if ckpt is None or payload is None:  # killed before its first checkpoint
+            data = resume.restart(run_dir)
+            cfg, env_cfg = resume.configs(data, run_dir)
+            return cls(cfg, resume.factory(make_env, env_cfg, run_dir), run_dir, env_cfg,
+                       progress)
+        cfg, env_cfg = resume.configs(payload["config"], ckpt)
         episodes = int(payload["counters"]["episodes"])
-        trainer = cls(cfg, make_env, run_dir, env_cfg, progress, _resume_episode=episodes)
+        trainer = cls(cfg, resume.factory(make_env, env_cfg, ckpt), run_dir, env_cfg, progress,
+                      _resume_episode=episodes)
         diff = fingerprint_mismatch(payload["spaces"], trainer.spaces)
         if diff:
             raise CheckpointError(f"{ckpt}: the checkpoint's spaces do not match the "
                                   "environment: " + "; ".join(diff))
         trainer.load_state_dict(payload, ckpt)
-        # Resuming from an older checkpoint abandons the newer ones' timeline (the CSVs were cut
-        # back to this point): set them aside so that no later lookup picks them.
-        for newer in list_checkpoints(ckpt.parent):
-            if newer.name > ckpt.name:
-                newer.rename(newer.with_name(f"abandoned-{newer.name}"))
+        resume.abandon_newer(ckpt)
         return trainer
-
-    @classmethod
-    def _restart(cls, run_dir: Path, make_env: EnvFactory | None, progress: bool) -> Trainer:
-        """A run folder without a checkpoint (killed before its first one, or stopped by a
-        failure): start it again from its config.yaml, in the same folder, from episode 0."""
-        data = yaml.safe_load((run_dir / "config.yaml").read_text()) or {}
-        if "train" not in data:
-            raise CheckpointError(f"{run_dir}: config.yaml has no train: section")
-        cfg = TrainConfig.model_validate(data["train"])
-        env_cfg = EnvConfig.model_validate(data["env"]) if data.get("env") else None
-        if make_env is None:
-            if env_cfg is None:
-                raise CheckpointError(f"{run_dir}: trained on a non-BSSN env; pass make_env")
-            make_env = bssn_factory(env_cfg)
-        warnings.warn(f"{run_dir}: no checkpoint; the run starts again from episode 0 with its "
-                      "config.yaml", RuntimeWarning, stacklevel=3)
-        for name in ("metrics.csv", "eval.csv", "summary.json"):
-            (run_dir / name).unlink(missing_ok=True)
-        shutil.rmtree(run_dir / "tb", ignore_errors=True)
-        return cls(cfg, make_env, run_dir, env_cfg, progress)
 
     # ------------------------------------------------------------------ loop
     def train(self) -> dict[str, float]:
@@ -270,35 +213,24 @@ class Trainer:
         obs, info = env.reset(seed=round_seed(cfg.seed, self.rounds, b))
         state = info["state"]
         self.noise.reset(np.ones(b, dtype=bool))
-        if self.guide is not None:
-            self.guide.reset(env, np.ones(b, dtype=bool))  # type: ignore[arg-type]
         rows: list[dict[str, Any]] = []
         sums: dict[str, torch.Tensor] = {}
         counts: dict[str, int] = {}
         store_state = self.buffer.state is not None
         for _ in range(self.episode_steps):
             warm = self.env_steps < cfg.warmup_steps
-            if warm and self.guide is None:
+            if warm and self.guided is None:
                 actions = self.rng.uniform(-1.0, 1.0, self.noise.shape)
             else:  # eq. 16: mu_j(o_j) + xi_j, kept inside the action bounds
                 actions = np.clip(self.learner.act(obs) + self.noise.sample(self.env_steps),
                                   -1.0, 1.0)
-            if self.guide is not None:
-                guided = b if warm else cfg.guided_envs
-                if guided:
-                    # The controller's env action, stored as the actor-space action mapping to it.
-                    act = self.guide.act(obs, env)  # type: ignore[arg-type]
-                    actions[:guided] = hover_preimage(act[:guided], cfg.hover_deadzone)
+            if self.guided is not None:  # the warm-up is the controller's in every env
+                self.guided.n = b if warm else cfg.guided_envs
             sigma = self.noise.sigma(self.env_steps)
             if not np.isfinite(actions).all():
                 raise self._diverged("the actor's actions are")
-            # The env gets the hover map of the noisy action; the buffer keeps the action itself.
-            next_obs, rewards, term, _, infos = env.step(hover_deadzone(actions,
-                                                                        cfg.hover_deadzone))
-            if cfg.node_shaping > 0:
-                rewards = rewards + cfg.node_shaping * self._shaping(obs,
-                                                                     infos["final_observation"],
-                                                                     term)
+            next_obs, rewards, term, _, infos = env.step(actions)
+            actions = infos.get("actor_actions", actions)  # what a Guided env played
             # Store the *true* next observation (final_observation where an env just ended) and
             # only termination as terminal: truncation at the step limit bootstraps.
             done = infos["episode_done"]
@@ -308,8 +240,6 @@ class Trainer:
             self.env_steps += b
             if done.any():
                 self.noise.reset(done)
-                if self.guide is not None:
-                    self.guide.reset(env, done)  # type: ignore[arg-type]
                 for i in np.flatnonzero(done):
                     self.episodes += 1
                     row = {"episode": self.episodes, "env_steps": self.env_steps,
@@ -356,18 +286,6 @@ class Trainer:
         for tr in transitions:
             self.buffer.add(tr.obs, tr.actions, tr.rewards, tr.next_obs, tr.terminated,
                             tr.state, tr.next_state, tr.discount)
-
-    def _shaping(self, obs: np.ndarray, next_obs: np.ndarray, term: np.ndarray) -> np.ndarray:
-        """(B, M) gamma Phi(o') - Phi(o), with Phi = 0 after a termination (Ng et al. 1999)."""
-        assert self.env_cfg is not None
-        from mcec.sim.observation import observation_layout
-
-        lay = observation_layout(self.env_cfg)
-        rel = self.env_cfg.observation.node_frame == "relative"
-        full = self.cfg.node_shaping_full
-        phi = node_potential(obs, lay, rel, full)
-        phi_next = node_potential(next_obs, lay, rel, full) * (1.0 - term[:, None])
-        return self.cfg.gamma * phi_next - phi
 
     # ------------------------------------------------------------------ evaluation
     def policy(self) -> LearnedPolicy:

@@ -91,7 +91,7 @@ def run(args: argparse.Namespace) -> int:
         print(f"mcec train: {exc}", file=sys.stderr)
         return 2
     print(f"run folder: {trainer.run_dir}")
-    from mcec.algos.trainer import TrainingDiverged
+    from mcec.algos.guards import TrainingDiverged
 
     try:
         result = trainer.train()
