@@ -27,6 +27,13 @@ def test_the_paper_name_is_kept_for_the_papers_configuration() -> None:
     tuned = TrainConfig(gamma=0.99, actor_lr=1e-5, episodes=10).model_dump(mode="json")
     assert method_name(tuned) == "MCEC-MADDPG"
     assert method_name(TrainConfig(algo="matd3").model_dump(mode="json")) == "MATD3"
+    # nor does the exploration noise, which the paper leaves open; the Methods table lists it
+    from mcec.algos.config import NoiseConfig
+    from mcec.experiments.names import hyperparameter_changes
+
+    noisy = TrainConfig(noise=NoiseConfig(sigma_end=0.3)).model_dump(mode="json")
+    assert method_name(noisy) == "MCEC-MADDPG"
+    assert hyperparameter_changes(noisy)["noise"]["sigma_end"] == 0.3
 
 
 def test_a_departing_configuration_is_named_by_what_it_changes() -> None:

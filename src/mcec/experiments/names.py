@@ -31,9 +31,10 @@ OBSERVATION_TAGS = {"observation.global_nodes": "global obs",
                     "observation.node_frame": "node frame"}
 
 HYPERPARAMETERS = ("actor_lr", "critic_lr", "gamma", "tau", "batch_size", "buffer_size",
-                   "n_step", "utd_ratio", "reward_scale", "action_reg", "grad_clip_norm")
-"""TrainConfig fields of Table 1 and the optimiser: changing them tunes the method, it does not
-make another one."""
+                   "n_step", "utd_ratio", "reward_scale", "action_reg", "grad_clip_norm", "noise")
+"""TrainConfig fields of Table 1, the optimiser and the exploration noise xi of eq. (16), whose
+process the paper does not give: changing them tunes the method, it does not make another
+one."""
 
 
 def _norm(name: str) -> str:
