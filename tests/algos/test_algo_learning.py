@@ -13,7 +13,7 @@ from mpe2 import simple_spread_v4
 
 from mcec.algos import NetworkConfig, Trainer
 from mcec.algos.evaluate import held_out_seeds, run_episodes, summarize
-from mcec.algos.pettingzoo_adapter import PettingZooVecEnv
+from mcec.envs.pettingzoo_vec import PettingZooVecEnv
 
 
 def spread(n: int) -> PettingZooVecEnv:

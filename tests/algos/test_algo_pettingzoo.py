@@ -11,7 +11,7 @@ from algos_helpers import tiny_cfg
 from mpe2 import simple_spread_v4
 
 from mcec.algos import Trainer
-from mcec.algos.pettingzoo_adapter import PettingZooVecEnv
+from mcec.envs.pettingzoo_vec import PettingZooVecEnv
 
 
 def spread(n: int, max_cycles: int = 10) -> PettingZooVecEnv:

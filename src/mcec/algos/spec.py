@@ -14,7 +14,7 @@ from numpy.typing import NDArray
 
 class VecEnv(Protocol):
     """The batched multi-agent interface of :class:`mcec.envs.vector.BSSNVecEnv` (same-step
-    autoreset; see that module), which :mod:`mcec.algos.pettingzoo_adapter` also provides."""
+    autoreset; see that module), which :mod:`mcec.envs.pettingzoo_vec` also provides."""
 
     @property
     def num_envs(self) -> int: ...
