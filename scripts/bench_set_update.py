@@ -17,8 +17,8 @@ import torch
 from mcec.algos.config import TrainConfig
 from mcec.algos.features import make_features
 from mcec.algos.learner import Learner
-from mcec.algos.spec import AgentSpec
 from mcec.algos.threads import configure_threads
+from mcec.algos.vecenv import AgentSpec
 from mcec.bench.timing import rates
 from mcec.bench.train import played_buffer
 from mcec.config import load_env_config

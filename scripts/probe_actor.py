@@ -27,7 +27,7 @@ from mcec.algos.features import make_features
 from mcec.algos.models import make_actor
 from mcec.algos.policy import LearnedPolicy, actor_from_payload
 from mcec.algos.set_networks import SetActor
-from mcec.algos.spec import AgentSpec
+from mcec.algos.vecenv import AgentSpec
 from mcec.commands.train import resolve_configs
 from mcec.config import ConfigError, EnvConfig, parse_overrides
 from mcec.envs.vector import BSSNVecEnv

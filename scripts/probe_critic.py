@@ -27,7 +27,7 @@ from mcec.algos.config import TrainConfig
 from mcec.algos.features import SET_NODE_FEATURES, hover_preimage, make_features
 from mcec.algos.learner import Learner
 from mcec.algos.set_networks import SetActor, SetCritic
-from mcec.algos.spec import AgentSpec
+from mcec.algos.vecenv import AgentSpec
 from mcec.config import EnvConfig
 from mcec.envs.vector import BSSNVecEnv
 from mcec.evaluation import VALIDATION_START, eval_seeds

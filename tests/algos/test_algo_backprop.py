@@ -11,7 +11,7 @@ from mcec.algos import NetworkConfig, TrainConfig
 from mcec.algos.backprop import mlp_backward, mlp_forward
 from mcec.algos.learner import Learner
 from mcec.algos.networks import StackedMLP
-from mcec.algos.spec import AgentSpec
+from mcec.algos.vecenv import AgentSpec
 from mcec.bench.train import random_batch
 
 SPEC = AgentSpec(num_agents=3, obs_dim=7, act_dim=3, state_dim=5)

@@ -12,7 +12,7 @@ from algos_helpers import tiny_cfg
 
 from mcec.algos import CheckpointError, Trainer, bssn_factory, load_checkpoint, save_checkpoint
 from mcec.algos.checkpoint import list_checkpoints, resolve_checkpoint
-from mcec.algos.spec import space_fingerprint
+from mcec.algos.vecenv import space_fingerprint
 from mcec.config import EnvConfig, load_env_config
 
 

@@ -21,7 +21,7 @@ from mcec.algos import NetworkConfig, TrainConfig
 from mcec.algos.buffer import Batch
 from mcec.algos.learner import Learner, _adam_step, clip_grad_per_network
 from mcec.algos.networks import AgentMLP, StackedLinear, StackedMLP
-from mcec.algos.spec import AgentSpec
+from mcec.algos.vecenv import AgentSpec
 from mcec.bench.train import random_batch
 
 SPEC = AgentSpec(num_agents=3, obs_dim=7, act_dim=3, state_dim=5)

@@ -21,7 +21,7 @@ from mcec.algos.features import (
     node_potential,
 )
 from mcec.algos.learner import Learner
-from mcec.algos.spec import AgentSpec
+from mcec.algos.vecenv import AgentSpec
 from mcec.algos.wrappers import NodeShaping
 from mcec.config import EnvConfig, load_env_config
 from mcec.envs.vector import BSSNVecEnv

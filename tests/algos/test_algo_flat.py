@@ -13,7 +13,7 @@ from torch import nn
 from mcec.algos import TrainConfig
 from mcec.algos.flat import FlatNet, adam_step, clip_
 from mcec.algos.learner import Learner, clip_grad_per_network
-from mcec.algos.spec import AgentSpec
+from mcec.algos.vecenv import AgentSpec
 from mcec.bench.train import random_batch
 
 SHAPES = [(3, 5, 4), (3, 1, 4), (3, 4, 1), (3, 1, 1)]

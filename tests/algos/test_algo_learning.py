@@ -12,7 +12,7 @@ from algos_helpers import tiny_cfg
 from mpe2 import simple_spread_v4
 
 from mcec.algos import NetworkConfig, Trainer
-from mcec.algos.evaluate import held_out_seeds, run_episodes, summarize
+from mcec.algos.rollout import held_out_seeds, run_episodes, summarize
 from mcec.envs.pettingzoo_vec import PettingZooVecEnv
 
 

@@ -14,7 +14,7 @@ from mcec.algos import FeatureConfig, NetworkConfig, Trainer, bssn_factory, load
 from mcec.algos.features import NodeFeatures, hover_deadzone
 from mcec.algos.learner import Learner
 from mcec.algos.networks import Actor
-from mcec.algos.spec import AgentSpec
+from mcec.algos.vecenv import AgentSpec
 from mcec.config import EnvConfig, load_env_config
 from mcec.envs.vector import BSSNVecEnv
 from mcec.sim.observation import observation_dim, observation_layout

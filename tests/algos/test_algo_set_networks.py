@@ -23,7 +23,7 @@ from mcec.algos.features import SET_NODE_FEATURES, NodeFeatures
 from mcec.algos.learner import Learner
 from mcec.algos.models import make_actor
 from mcec.algos.set_networks import SetActor, SetCritic, pool
-from mcec.algos.spec import AgentSpec
+from mcec.algos.vecenv import AgentSpec
 from mcec.config import EnvConfig, load_env_config
 from mcec.envs.vector import BSSNVecEnv
 from mcec.sim.observation import observation_dim, observation_layout, state_dim

@@ -9,7 +9,7 @@ from torch import Tensor
 from mcec.algos import NetworkConfig, TrainConfig
 from mcec.algos.learner import Learner
 from mcec.algos.networks import StackedLinear, StackedMLP
-from mcec.algos.spec import AgentSpec
+from mcec.algos.vecenv import AgentSpec
 from mcec.bench.timing import rates
 from mcec.bench.train import random_batch, update_flops
 

@@ -38,7 +38,7 @@ def test_summary_table_keeps_controller_order() -> None:
 
 
 def test_a_spread_of_float_rounding_prints_as_zero() -> None:
-    from mcec.evaluation.report import cell
+    from mcec.evaluation.metrics import cell
 
     assert cell(1617.0, 2.852e-13, 1617.0 - 1e-12, 1617.0 + 1e-12) == "1617 ± 0\n[1617, 1617]"
     assert cell(10.0, 0.5, 9.0, 11.0) == "10 ± 0.5\n[9, 11]"

@@ -24,7 +24,7 @@ from typing import Any
 import torch
 from torch import nn
 
-from mcec.algos.spec import fingerprint_mismatch
+from mcec.algos.vecenv import fingerprint_mismatch
 from mcec.config import ConfigError
 
 MAGIC = "mcec.algos.checkpoint"

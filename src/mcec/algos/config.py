@@ -52,8 +52,8 @@ class NetworkConfig(_Frozen):
     set_actor: Literal["shared", "per_uav"] = Field(
         "shared", description="features.kind: set only. shared: one set actor for all UAVs, so "
         "a policy fits every N and M; UAVs on one spot with the same observation act alike, "
-        "and without teammates in view (the paper's o_j) they fly as one stack "
-        "(docs/training-log.md, tenth round). per_uav: one set actor per UAV (stacked weights, "
+        "and without teammates in view (the paper's o_j) they fly as one stack. per_uav: one "
+        "set actor per UAV (stacked weights, "
         "initialised apart, the same pointer prior), as the paper's one network per UAV: any "
         "N, this M only."
     )
@@ -92,7 +92,7 @@ class NetworkConfig(_Frozen):
         "(mcec.algos.features.SET_NODE_FEATURES), times pointer_prior; unnamed features start "
         "at 0. The default is the soft nearest-neediest rule; configs/train/maddpg-set-charge.yaml "
         "adds 'charging' (stay on the node being charged until it is full) and weighs energy "
-        "8x distance (docs/training-log.md, seventh round)."
+        "8x distance."
     )
     set_embed: Layers = Field(
         (32,), min_length=1, description="features.kind: set only: widths of the shared "
@@ -253,7 +253,7 @@ class TrainConfig(_Frozen):
         "for a discrete choice): the critic loss adds alpha (logsumexp_i Q_j(o, c_i, a_-j) - "
         "Q_j(o, a)) over the commands c_i toward every live node, the other action components "
         "the buffer's. It pushes down the values of moves the buffer does not hold, which a "
-        "trained critic otherwise ranks above charging (scripts/probe_critic.py). Needs "
+        "critic can rank above charging (scripts/probe_critic.py measures it). Needs "
         "features.kind: set, the pointer head with pointer_mode: straight_through and set "
         "critics; 0 disables it."
     )

@@ -24,7 +24,7 @@ from mcec.algos.features import hover_deadzone
 
 if TYPE_CHECKING:
     from mcec.algos.learner import Learner
-    from mcec.algos.spec import VecEnv
+    from mcec.algos.vecenv import VecEnv
 
 
 def horizon(gamma: float, tol: float = 0.01) -> int:

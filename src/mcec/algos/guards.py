@@ -13,7 +13,7 @@ import yaml
 
 from mcec.algos.checkpoint import CheckpointError
 from mcec.algos.config import TrainConfig
-from mcec.algos.spec import AgentSpec
+from mcec.algos.vecenv import AgentSpec
 
 
 def check_same_run(run_dir: Path, ckpt: Path, payload: dict[str, Any]) -> None:

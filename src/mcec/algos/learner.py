@@ -29,7 +29,7 @@ from mcec.algos.flat import FlatNet, fused_adam_applies
 from mcec.algos.models import AnyActor, make_actor, make_critic
 from mcec.algos.networks import Actor, Critic
 from mcec.algos.set_networks import SetActor, SetCritic, node_commands
-from mcec.algos.spec import AgentSpec
+from mcec.algos.vecenv import AgentSpec
 
 
 def clip_grad_per_network(params: list[nn.Parameter], max_norm: float) -> Tensor:

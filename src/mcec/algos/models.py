@@ -12,7 +12,7 @@ from mcec.algos.config import TrainConfig
 from mcec.algos.features import NodeFeatures
 from mcec.algos.networks import Actor, Critic
 from mcec.algos.set_networks import SetActor, SetCritic
-from mcec.algos.spec import AgentSpec
+from mcec.algos.vecenv import AgentSpec
 
 AnyActor = Actor | SetActor
 

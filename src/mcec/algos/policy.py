@@ -21,7 +21,7 @@ from mcec.algos.checkpoint import (
 from mcec.algos.config import TrainConfig
 from mcec.algos.features import hover_deadzone, make_features
 from mcec.algos.models import AnyActor, make_actor
-from mcec.algos.spec import AgentSpec
+from mcec.algos.vecenv import AgentSpec
 from mcec.config import EnvConfig
 from mcec.policies.base import Information
 
@@ -118,7 +118,7 @@ def load_policy(path: str | Path, env_cfg: EnvConfig | None = None) -> LearnedPo
     cfg = TrainConfig.model_validate(payload["config"]["train"])
     transfer = cfg.set_networks and env_cfg is not None
     if env_cfg is not None:
-        from mcec.algos.spec import fingerprint_mismatch, space_fingerprint
+        from mcec.algos.vecenv import fingerprint_mismatch, space_fingerprint
         from mcec.envs.vector import BSSNVecEnv
 
         actual = space_fingerprint(BSSNVecEnv(env_cfg, 1))

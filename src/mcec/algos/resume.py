@@ -21,7 +21,7 @@ from mcec.algos.checkpoint import (
 )
 from mcec.algos.config import TrainConfig
 from mcec.algos.guards import check_same_run
-from mcec.algos.spec import VecEnv
+from mcec.algos.vecenv import VecEnv
 from mcec.config import EnvConfig
 
 EnvFactory = Callable[[int], VecEnv]

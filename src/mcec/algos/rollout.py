@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from mcec.algos.spec import VecEnv
+from mcec.algos.vecenv import VecEnv
 from mcec.config import EnvConfig
 
 

@@ -29,7 +29,6 @@ from mcec.algos.buffer import ReplayBuffer
 from mcec.algos.checkpoint import BEST, CheckpointError, checkpoint_name, save_checkpoint
 from mcec.algos.config import TrainConfig
 from mcec.algos.diagnostics import q_calibration
-from mcec.algos.evaluate import evaluate_bssn, held_out_seeds, run_episodes, summarize
 from mcec.algos.features import make_features
 from mcec.algos.guards import (
     TrainingDiverged,
@@ -43,8 +42,9 @@ from mcec.algos.noise import ExplorationNoise
 from mcec.algos.nstep import NStepAccumulator, Step, Transition
 from mcec.algos.policy import LearnedPolicy
 from mcec.algos.resume import EnvFactory, bssn_factory
-from mcec.algos.spec import AgentSpec, fingerprint_mismatch, space_fingerprint
+from mcec.algos.rollout import evaluate_bssn, held_out_seeds, run_episodes, summarize
 from mcec.algos.threads import configure_threads
+from mcec.algos.vecenv import AgentSpec, fingerprint_mismatch, space_fingerprint
 from mcec.algos.wrappers import Guided, wrap_for_training
 from mcec.config import EnvConfig
 from mcec.version import __version__
@@ -79,7 +79,7 @@ class Trainer:
             evaluation).
         run_dir: the run folder (created).
         env_cfg: the BSSN config, when training on BSSN: stored in the run's config and used to
-            evaluate through :func:`mcec.algos.evaluate.evaluate_bssn`.
+            evaluate through :func:`mcec.algos.rollout.evaluate_bssn`.
         progress: show a progress bar.
     """
 

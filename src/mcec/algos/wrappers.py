@@ -1,5 +1,5 @@
 """Training-time transforms of the BSSN env, as wrappers over the vec env, so that the trainer's
-loop stays generic over any :class:`mcec.algos.spec.VecEnv`.
+loop stays generic over any :class:`mcec.algos.vecenv.VecEnv`.
 
 - :class:`HoverMap`: the env executes ``hover_deadzone(a)``; the buffer stores ``a``.
 - :class:`NodeShaping`: ``r + w (gamma Phi(o') - Phi(o))`` per UAV (Ng et al. 1999).
@@ -20,7 +20,7 @@ from gymnasium import spaces
 from numpy.typing import NDArray
 
 from mcec.algos.features import hover_deadzone, hover_preimage, node_potential
-from mcec.algos.spec import VecEnv
+from mcec.algos.vecenv import VecEnv
 from mcec.config import EnvConfig
 from mcec.policies.base import Policy
 

@@ -20,8 +20,8 @@ from torch import nn
 from mcec.algos.buffer import Batch, ReplayBuffer
 from mcec.algos.config import TrainConfig
 from mcec.algos.learner import Learner
-from mcec.algos.spec import AgentSpec, VecEnv
 from mcec.algos.threads import configure_threads
+from mcec.algos.vecenv import AgentSpec, VecEnv
 from mcec.bench.timing import rates
 
 # The paper preset: N = 40 nodes, M = 3 UAVs: obs 7 + 4N, state 3N + 4M + 1.

@@ -86,7 +86,7 @@ def run(args: argparse.Namespace) -> int:
 
     from mcec.config import load_env_config
     from mcec.evaluation import eval_seeds, evaluate_layouts, heldout_layouts, write_run
-    from mcec.evaluation.report import tables
+    from mcec.evaluation.metrics import tables
     from mcec.policies import make_policy
     from mcec.policies.heuristics import BASELINES
 

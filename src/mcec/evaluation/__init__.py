@@ -15,7 +15,7 @@ Python API (the ``mcec evaluate`` command wraps it)::
 """
 
 from mcec.evaluation.harness import EvalResult, evaluate, evaluate_layouts
-from mcec.evaluation.report import REPORT_METRICS
+from mcec.evaluation.metrics import REPORT_METRICS
 from mcec.evaluation.runfolder import summarize_results, write_run
 from mcec.evaluation.seeds import (
     EVAL_SEED_BASE,

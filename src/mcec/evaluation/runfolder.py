@@ -25,7 +25,7 @@ import yaml
 
 from mcec.config import EnvConfig
 from mcec.evaluation.harness import EvalResult
-from mcec.evaluation.report import REPORT_METRICS
+from mcec.evaluation.metrics import REPORT_METRICS
 from mcec.evaluation.seeds import EVAL_SEED_BASE, LAYOUT_TEST_BASE
 from mcec.evaluation.stats import summary_table
 from mcec.sim.core import EPISODE_METRICS
