@@ -38,6 +38,14 @@ def test_archive_rebuilds_the_same_report_without_buffers(sweep_root: Path,
     # a grid sweep's report draws no series: its runs travel without them
     grid = indexes[1][indexes[1]["sweep"] == "grid"]
     assert load_frames(grid, "timeseries.csv").empty and len(load_frames(grid, "episodes.csv"))
+    # the training curves travel gzipped too and give the same Fig. 2 data
+    from mcec.report.data import learning_curves, paper_groups
+
+    assert list(out.rglob("train/metrics.csv.gz")) and not list(out.rglob("train/metrics.csv"))
+    curves = [learning_curves(next(g for g in paper_groups(f, ix) if g.name == "tiny"))[0]
+              .sort_values(["algo", "seed", "episode"], ignore_index=True)
+              for f, ix in zip((sweep_root, out), indexes, strict=True)]
+    assert len(curves[0]) and pd.testing.assert_frame_equal(curves[0], curves[1]) is None
     run = next((out / "runs").glob("maddpg-s0-*"))
     assert main(["evaluate", "--policy", str(run), "--seeds", "1", "--no-progress", "--out",
                  str(tmp_path / "ev"), "--set", "scenario.episode_steps=20"]) == 0

@@ -13,6 +13,8 @@ from pathlib import Path
 import pandas as pd
 import yaml
 
+from mcec.algos.logger import metrics_file
+
 FIGURE_METRICS = (
     ("episode_reward", "cumulative reward (Fig. 2)"),
     ("dead_nodes", "dead nodes (Fig. 6a)"),
@@ -27,7 +29,10 @@ def learning_curves(run_dirs: Sequence[str | Path], window: int = 50) -> pd.Data
     frames = []
     for run in map(Path, run_dirs):
         cfg = yaml.safe_load((run / "config.yaml").read_text())["train"]
-        df = pd.read_csv(run / "metrics.csv")
+        path = metrics_file(run)
+        if path is None:
+            raise FileNotFoundError(f"{run}: no metrics.csv")
+        df = pd.read_csv(path)
         out = pd.DataFrame({"run": run.name, "algo": cfg["algo"], "seed": cfg["seed"],
                             "episode": df["episode"]})
         for key, _ in FIGURE_METRICS:

@@ -14,6 +14,15 @@ METRICS_CSV = "metrics.csv"
 EVAL_CSV = "eval.csv"
 
 
+def metrics_file(run_dir: Path) -> Path | None:
+    """A training folder's per-episode log: ``metrics.csv``, or ``metrics.csv.gz`` as ``mcec
+    archive`` writes it; None when it has neither."""
+    for name in (METRICS_CSV, f"{METRICS_CSV}.gz"):
+        if (run_dir / name).is_file():
+            return run_dir / name
+    return None
+
+
 def _truncate_csv(path: Path, max_episode: int) -> None:
     """Keep the header and the whole rows whose ``episode`` is at most ``max_episode``."""
     if not path.exists():

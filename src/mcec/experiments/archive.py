@@ -4,9 +4,9 @@ figure and table from the repository alone.
 Kept: the manifests (``sweeps/``), the results index, and per run ``run.yaml``, ``done``,
 ``error.txt``, the whole ``eval/`` folder (episodes, summaries, seeds, timings, and the time
 series gzipped, for the runs of a sweep without a grid: a grid's report draws none),
-``trajectory.npz``, and of ``train/`` the configuration, the training and validation curves and
-the summary, with the validation-selected (else the newest) checkpoint when it is below
-``max_weights_bytes`` once its replay buffer is dropped. Never replay buffers, TensorBoard files
+``trajectory.npz``, and of ``train/`` the configuration, the training and validation curves
+(metrics.csv gzipped) and the summary, with the validation-selected (else the newest) checkpoint
+when it is below ``max_weights_bytes`` once its replay buffer is dropped. Never replay buffers, TensorBoard files
 or older checkpoints.
 """
 
@@ -23,7 +23,9 @@ from mcec.experiments import runfolder as rf
 COMPRESSED = ("timeseries.csv",)
 """Evaluation files written gzipped (``NAME.gz``, which the results index reads as well): the
 slot-by-slot series are the large ones."""
-TRAIN_FILES = ("config.yaml", "metrics.csv", "eval.csv", "summary.json")
+TRAIN_FILES = ("config.yaml", "eval.csv", "summary.json")
+TRAIN_COMPRESSED = ("metrics.csv",)
+"""Training files written gzipped: the per-episode log (about 300 bytes an episode)."""
 RUN_FILES = (rf.RUN_YAML, "done", rf.ERROR, rf.TRAJECTORY)
 
 
@@ -70,11 +72,7 @@ def archive(src: str | Path, dst: str | Path, max_weights_bytes: int = 1_000_000
             if f.name in COMPRESSED and run.name not in series:
                 continue  # a grid sweep's report tabulates episodes, it draws no time series
             if f.name in COMPRESSED:
-                target = dst / rel / rf.EVAL_DIR / f"{f.name}.gz"
-                target.parent.mkdir(parents=True, exist_ok=True)
-                with open(f, "rb") as fin, gzip.GzipFile(target, "wb", mtime=0) as fout:
-                    shutil.copyfileobj(fin, fout)
-                written.append(target)
+                written.append(_gzip(f, dst / rel / rf.EVAL_DIR / f"{f.name}.gz"))
             elif f.is_file():
                 put(f, rel / rf.EVAL_DIR / f.name)
         train = (run / rf.TRAIN_DIR).resolve()
@@ -82,12 +80,25 @@ def archive(src: str | Path, dst: str | Path, max_weights_bytes: int = 1_000_000
             for name in TRAIN_FILES:
                 if (train / name).is_file():
                     put(train / name, rel / rf.TRAIN_DIR / name)
+            for name in TRAIN_COMPRESSED:
+                if (train / name).is_file():
+                    written.append(_gzip(train / name, dst / rel / rf.TRAIN_DIR / f"{name}.gz"))
             weights = _weights(train)
             if weights is not None:
                 target = dst / rel / rf.TRAIN_DIR / "checkpoints" / weights.name
                 if _without_buffer(weights, target, max_weights_bytes):
                     written.append(target)
     return written
+
+
+def _gzip(src: Path, target: Path) -> Path:
+    """``src`` gzipped to ``target`` (no timestamp in the header, so that a re-archive of the
+    same file is byte-identical)."""
+    target.parent.mkdir(parents=True, exist_ok=True)
+    with open(src, "rb") as fin, gzip.GzipFile(target, "wb", mtime=0) as fout:
+        shutil.copyfileobj(fin, fout)
+    target.with_name(src.name).unlink(missing_ok=True)  # an older archive's plain copy
+    return target
 
 
 def _without_buffer(src: Path, target: Path, max_bytes: int) -> bool:

@@ -15,6 +15,7 @@ from typing import Any
 
 import pandas as pd
 
+from mcec.algos.logger import metrics_file
 from mcec.experiments import runfolder as rf
 from mcec.experiments.results import load_frames, load_manifests
 
@@ -63,7 +64,7 @@ class Group:
     def learned_runs(self) -> pd.DataFrame:
         d = self.done
         return d[(d["kind"] == "learned")
-                 & d.apply(lambda r: (train_dir(r) / "metrics.csv").is_file(), axis=1)]
+                 & d.apply(lambda r: metrics_file(train_dir(r)) is not None, axis=1)]
 
     def run_yaml(self, run_id: str) -> dict[str, Any]:
         """The run's ``run.yaml``; for an evaluate or train folder, its equivalent."""
@@ -136,7 +137,7 @@ def learning_curves(group: Group, window: int | None = None) -> tuple[pd.DataFra
         return pd.DataFrame(), 0
     dirs = [train_dir(r) for _, r in runs.iterrows()]
     if window is None:
-        longest = max(len(pd.read_csv(d / "metrics.csv")) for d in dirs)
+        longest = max(len(pd.read_csv(metrics_file(d) or d / "metrics.csv")) for d in dirs)
         window = max(1, min(50, longest // 10))
     df = curves(dirs, window)
     df["method"] = df["algo"]
