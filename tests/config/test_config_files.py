@@ -24,13 +24,28 @@ def _laughs(levels: int) -> str:
     (b"", r"c\.yaml: empty"),
     (b"scenario:\n  num_nodes: \xff\n", r"c\.yaml: not UTF-8 text"),
     (_laughs(9).encode(), r"c\.yaml: its anchors expand past 100,000 nodes"),
-    (b"nodes:\n  consumption_min_w: 5e-2\n", r"c\.yaml:2: '5e-2' would be read as a string"),
 ])
 def test_bad_config_files(tmp_path: Path, content: bytes, message: str) -> None:
     path = tmp_path / "c.yaml"
     path.write_bytes(content)
     with pytest.raises(ConfigError, match=message):
         load_env_config(path)
+
+
+@pytest.mark.parametrize("text", ["5e-2", "5.0e-2", "0.5e-1", "5E-2", "+5e-2"])
+def test_exponent_numbers_are_floats_as_in_yaml_1_2(tmp_path: Path, text: str) -> None:
+    """YAML 1.1 (PyYAML) reads these as strings; a config file means the number."""
+    path = tmp_path / "c.yaml"
+    path.write_text(f"nodes:\n  consumption_min_w: {text}\n  capacitor_j: 8e2\n")
+    cfg = load_env_config(path)
+    assert cfg.nodes.consumption_min_w == 0.05 and cfg.nodes.capacitor_j == 800.0
+
+
+def test_exponent_numbers_in_set_lists() -> None:
+    from mcec.config import parse_overrides
+
+    assert parse_overrides(["xs=[1e3, 2.0e3, 3]", "s='1e3'"]) == {"xs": [1000.0, 2000.0, 3],
+                                                                   "s": "1e3"}
 
 
 def test_a_few_anchors_are_fine(tmp_path: Path) -> None:

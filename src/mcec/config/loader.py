@@ -63,13 +63,16 @@ def load_yaml(path: Path) -> dict[str, Any]:
 
 
 def parse_value(text: str) -> Any:
-    """Parse a CLI override value: numbers (``1e-3`` included, unlike YAML 1.1), booleans, lists."""
+    """Parse a CLI override value: numbers (``1e-3`` included, unlike YAML 1.1, in lists too),
+    booleans, lists."""
+    from mcec.config.yamlio import NumberLoader
+
     for conv in (int, float):
         try:
             return conv(text)
         except ValueError:
             pass
-    return yaml.safe_load(text)
+    return yaml.load(text, Loader=NumberLoader)
 
 
 def parse_overrides(items: list[str] | None) -> dict[str, Any]:

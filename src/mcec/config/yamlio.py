@@ -1,10 +1,12 @@
 """Strict YAML for config, preset and sweep files.
 
-PyYAML's ``safe_load`` keeps the last of two duplicate keys and reads ``1e-3`` as a string (YAML
-1.1 wants a dot: ``1.0e-3``). A config or sweep file is an experiment's record, so both are errors
-here, reported as :class:`mcec.config.ConfigError` with the file and line; so are a file that is
-not UTF-8 text and anchors whose expansion passes :data:`MAX_EXPANDED_NODES` (a "billion laughs"
-file would otherwise hang the loader's users).
+PyYAML's ``safe_load`` keeps the last of two duplicate keys and reads ``1e-3``, ``1e3`` and
+``1.0e3`` as strings (YAML 1.1 wants a dot and a signed exponent: ``1.0e+3``). A config or sweep
+file is an experiment's record: here duplicate keys are errors, reported as
+:class:`mcec.config.ConfigError` with the file and line, and exponent numbers are read as YAML 1.2
+reads them, as floats (:class:`NumberLoader`, which ``--set`` values use too). A file that is not
+UTF-8 text and anchors whose expansion passes :data:`MAX_EXPANDED_NODES` (a "billion laughs" file
+would otherwise hang the loader's users) are errors as well.
 """
 
 from __future__ import annotations
@@ -20,11 +22,20 @@ from mcec.config.errors import ConfigError
 MAX_EXPANDED_NODES = 100_000
 """Nodes a document may hold once its aliases are expanded; the configs have a few hundred."""
 
-_FLOAT_WITHOUT_DOT = re.compile(r"^[-+]?\d+[eE][-+]?\d+$")
+_EXPONENT_FLOAT = re.compile(r"^[-+]?[0-9][0-9_]*(?:\.[0-9_]*)?[eE][-+]?[0-9]+$")
+"""YAML 1.2 exponent floats that YAML 1.1 reads as strings (``1e3``, ``1.0e3``, ``2E-5``)."""
 
 
-class _StrictLoader(yaml.SafeLoader):
-    """SafeLoader that rejects duplicate keys and exponent floats without a dot."""
+class NumberLoader(yaml.SafeLoader):
+    """SafeLoader that reads exponent numbers as floats, as YAML 1.2 does."""
+
+
+NumberLoader.add_implicit_resolver("tag:yaml.org,2002:float", _EXPONENT_FLOAT,
+                                   list("-+0123456789"))
+
+
+class _StrictLoader(NumberLoader):
+    """NumberLoader that rejects duplicate keys."""
 
 
 def _construct_mapping(loader: _StrictLoader, node: yaml.MappingNode) -> dict[Any, Any]:
@@ -39,17 +50,7 @@ def _construct_mapping(loader: _StrictLoader, node: yaml.MappingNode) -> dict[An
     return out
 
 
-def _construct_str(loader: _StrictLoader, node: yaml.ScalarNode) -> str:
-    value = str(loader.construct_scalar(node))
-    if node.style is None and _FLOAT_WITHOUT_DOT.match(value):
-        line = node.start_mark.line + 1
-        raise ConfigError(f"{loader.name}:{line}: {value!r} would be read as a string; "
-                          f"write it with a dot ({value.replace('e', '.0e').replace('E', '.0E')})")
-    return value
-
-
 _StrictLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
-_StrictLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_SCALAR_TAG, _construct_str)
 
 
 def _expanded(node: yaml.Node, budget: int) -> int:
@@ -67,7 +68,7 @@ def _expanded(node: yaml.Node, budget: int) -> int:
 
 
 def load_strict_yaml(path: Path) -> dict[str, Any]:
-    """The top-level mapping of a YAML file; duplicate keys and ``1e-3`` are ConfigErrors."""
+    """The top-level mapping of a YAML file (``1e-3`` a float); duplicate keys are ConfigErrors."""
     try:
         text = path.read_text(encoding="utf-8")
     except OSError as exc:

@@ -6,8 +6,8 @@ Kept: the manifests (``sweeps/``), the results index, and per run ``run.yaml``, 
 series gzipped, for the runs of a sweep without a grid: a grid's report draws none),
 ``trajectory.npz``, and of ``train/`` the configuration, the training and validation curves
 (metrics.csv gzipped) and the summary, with the validation-selected (else the newest) checkpoint
-when it is below ``max_weights_bytes`` once its replay buffer is dropped. Never replay buffers, TensorBoard files
-or older checkpoints.
+when it is below ``max_weights_bytes`` once its replay buffer is dropped. Never replay buffers,
+TensorBoard files or older checkpoints.
 """
 
 from __future__ import annotations
