@@ -31,6 +31,18 @@ def test_a_second_writer_is_refused(tiny_sweep: Path, tmp_path: Path) -> None:
     out = execute_run(run, tmp_path / "run")
     assert out.status == "failed" and "another process is writing" in str(out.error)
     assert not rf.is_done(tmp_path / "run")
+    # the sweep's summary points at a traceback only where one was written
+    import io
+    from types import SimpleNamespace
+
+    from mcec.commands.sweep import summarize
+
+    result = SimpleNamespace(spec=SimpleNamespace(name="s"), out=tmp_path, failed=[out],
+                             count=lambda status: int(status == "failed"))
+    (tmp_path / "runs").mkdir()
+    text = io.StringIO()
+    assert summarize(result, text) == 1
+    assert "another process is writing" in text.getvalue() and "traceback" not in text.getvalue()
     held.close()
     assert execute_run(run, tmp_path / "run").status == "done"
 

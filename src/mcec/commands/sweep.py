@@ -63,8 +63,9 @@ def summarize(result: Any, stream: Any = None) -> int:
     print(f"{result.spec.name}: {result.count('done')} done, {result.count('skipped')} skipped "
           f"(already done), {result.count('failed')} failed; folder {result.out}", file=stream)
     for o in result.failed:
-        print(f"  FAILED {o.run_id}: {o.error} (traceback in {result.out}/runs/{o.run_id}/"
-              "error.txt)", file=stream)
+        trace = Path(result.out) / "runs" / o.run_id / "error.txt"
+        where = f" (traceback in {trace})" if trace.is_file() else ""  # none for a locked folder
+        print(f"  FAILED {o.run_id}: {o.error}{where}", file=stream)
     return 1 if result.failed else 0
 
 
