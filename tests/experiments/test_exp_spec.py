@@ -74,7 +74,6 @@ def test_a_preset_grid_gives_each_run_its_scenario(write_sweep: Any) -> None:
     ("name: x\nmethods: [njpn]\n", "did you mean 'njnp'"),
     ("name: x\nmethods: [njnp]\nenv: {scenario.num_node: 3}\n", "scenario.num_node: unknown key"),
     ("name: x\nmethods: [maddpg]\ntrain: {batch_siz: 3}\n", "train.batch_siz: unknown key"),
-    ("name: x\nmethods: [maddpg]\ntrain: {actor_lr: 1e-3}\n", "1.0e-3"),
     ("name: x\nmethods: [njnp]\nmethods: [edf]\n", "duplicate key 'methods'"),
     ("name: x\nmethods: [maddpg]\nseeds: [1000000]\n", "held out"),
     ("name: x\nmethods: [maddpg]\ntrain: {seed: 3}\n", "train.seed: set by the sweep's seeds"),
@@ -93,6 +92,13 @@ def test_invalid_sweeps_are_config_errors(write_sweep: Any, text: str, message: 
     path = write_sweep("bad", text=text)
     with pytest.raises(ConfigError, match=re.escape(message)):
         expand(*load_sweep(path))
+
+
+def test_exponent_numbers_in_a_sweep_are_numbers(write_sweep: Any) -> None:
+    """``1e-4`` in a sweep file is 0.0001, as in YAML 1.2 (PyYAML would read a string)."""
+    path = write_sweep("expo", text="name: x\nmethods: [maddpg]\ntrain: {actor_lr: 1e-4}\n")
+    (run,) = expand(*load_sweep(path))
+    assert run.run.train["actor_lr"] == 1e-4
 
 
 def test_shipped_sweeps_and_presets_are_valid() -> None:
