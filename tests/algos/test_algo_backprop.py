@@ -117,6 +117,7 @@ def test_unsupported_activation_is_refused() -> None:
 def _learner(**kw: object) -> Learner:
     net = {"actor_hidden": (16, 12)}
     net |= {k: kw.pop(k) for k in ("activation", "share_parameters", "actor_hidden") if k in kw}
+    kw.setdefault("hand_backward", True)  # opt-in
     cfg = TrainConfig(network=NetworkConfig(**net), **kw)  # type: ignore[arg-type]
     return Learner(cfg, SPEC, torch.Generator().manual_seed(0))
 

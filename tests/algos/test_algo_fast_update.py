@@ -19,7 +19,8 @@ import mcec.algos.flat as flat_mod
 import mcec.algos.learner as learner_mod
 from mcec.algos import NetworkConfig, TrainConfig
 from mcec.algos.buffer import Batch
-from mcec.algos.learner import Learner, _adam_step, clip_grad_per_network
+from mcec.algos.flat import fused_adam_step
+from mcec.algos.learner import Learner, clip_grad_per_network
 from mcec.algos.networks import AgentMLP, StackedLinear, StackedMLP
 from mcec.algos.vecenv import AgentSpec
 from mcec.bench.train import random_batch
@@ -79,7 +80,7 @@ def reference(monkeypatch: pytest.MonkeyPatch) -> Iterator[None]:
         mp.setattr(StackedMLP, "forward", _ref_mlp)
         mp.setattr(AgentMLP, "_rows", _ref_rows)
         mp.setattr(learner_mod, "clip_grad_per_network", _ref_clip)
-        mp.setattr(learner_mod, "_adam_step", lambda opt: opt.step())
+        mp.setattr(flat_mod, "fused_adam_step", lambda opt: opt.step())
         mp.setattr(Learner, "_params", lambda self, net: list(net.parameters()))
         mp.setattr(Learner, "_actor_values", _ref_actor_values)
         mp.setattr(Learner, "hand_backward_applies", lambda self: False)  # autograd throughout
@@ -90,6 +91,7 @@ def reference(monkeypatch: pytest.MonkeyPatch) -> Iterator[None]:
 def _cfg(activation: str = "relu", shared: bool = False, **kw: object) -> TrainConfig:
     net = NetworkConfig(actor_hidden=(16, 12), critic_hidden=(16, 12), final_layer_init=0.3,
                         activation=activation, share_parameters=shared)  # type: ignore[arg-type]
+    kw.setdefault("hand_backward", True)  # the opt-in fast path, against the reference
     return TrainConfig(network=net, **kw)  # type: ignore[arg-type]
 
 
@@ -293,7 +295,7 @@ def test_adam_step_is_optimizer_step_bit_for_bit() -> None:
         for p, q in zip(a, b, strict=True):
             g = torch.randn(p.shape, generator=gen)
             p.grad, q.grad = g.clone(), g.clone()
-        _adam_step(opt_a)
+        fused_adam_step(opt_a)
         opt_b.step()
         for p, q in zip(a, b, strict=True):
             assert torch.equal(p, q)
@@ -311,7 +313,7 @@ def test_adam_step_falls_back_where_it_must() -> None:
             p.grad = torch.ones_like(p)
         opt.step()
         ps[1].grad = None
-    _adam_step(opt_a)
+    fused_adam_step(opt_a)
     opt_b.step()
     for p, q in zip(a, b, strict=True):
         assert torch.equal(p, q)
@@ -321,7 +323,7 @@ def test_adam_step_falls_back_where_it_must() -> None:
     for _ in range(2):
         for p in hooked:
             p.grad = torch.ones_like(p)
-        _adam_step(opt_h)
+        fused_adam_step(opt_h)
     assert calls == [1, 1]  # hooks make it take Optimizer.step
 
 
@@ -334,10 +336,47 @@ def test_shared_step_counts_survive_the_fallback() -> None:
         for i, (p, q) in enumerate(zip(a, b, strict=True)):
             g = torch.randn(p.shape, generator=gen)
             p.grad, q.grad = (None, None) if i == skip else (g.clone(), g.clone())
-        _adam_step(opt_a)
+        fused_adam_step(opt_a)
         opt_b.step()
     steps_a = [opt_a.state[p]["step"] for p in a]
     assert [float(s) for s in steps_a] == [float(opt_b.state[q]["step"]) for q in b]
     assert len({float(s) for s in steps_a}) > 1  # the skips made the counts differ
     for p, q in zip(a, b, strict=True):
         assert torch.equal(p, q)
+
+
+class _PublicTorch:
+    """``torch`` as a module of ours sees it, refusing its private names (``torch._x``)."""
+
+    def __init__(self, real: object) -> None:
+        self.real = real
+
+    def __getattr__(self, name: str) -> object:
+        if name.startswith("_") and not name.startswith("__"):
+            raise AssertionError(f"torch.{name} on the default path")
+        return getattr(self.real, name)
+
+
+@pytest.mark.parametrize("algo", ["maddpg", "iddpg", "matd3"])
+def test_the_default_update_calls_no_private_torch_api(algo: str,
+                                                       monkeypatch: pytest.MonkeyPatch) -> None:
+    """hand_backward is opt-in: without it an update (critics, actors, clipping, Adam, the soft
+    update) reaches no private torch name from mcec's own modules (PyTorch's Optimizer.step
+    uses its own kernels, which is its business)."""
+    import mcec.algos.buffer as buffer_mod
+    import mcec.algos.models as models_mod
+    import mcec.algos.networks as networks_mod
+
+    c = TrainConfig(algo=algo, network=NetworkConfig(actor_hidden=(16,), critic_hidden=(16,)))
+    assert not c.hand_backward
+    lr = Learner(c, SPEC, torch.Generator().manual_seed(0))
+    gen = torch.Generator().manual_seed(3)
+    for mod in (learner_mod, flat_mod, networks_mod, models_mod, buffer_mod):
+        monkeypatch.setattr(mod, "torch", _PublicTorch(torch))
+    monkeypatch.setattr(learner_mod, "_module", _PublicTorch(None))  # the hooks' registries
+    before = [p.clone() for p in lr.actor_target.parameters()]
+    for _ in range(3):
+        lr.update(random_batch(SPEC, 16, gen))
+    assert not lr.by_hand
+    assert any(not torch.equal(a, b) for a, b in zip(before, lr.actor_target.parameters(),
+                                                     strict=True))

@@ -141,6 +141,7 @@ def test_adam_step_adopts_loaded_moments_and_declines_what_it_cannot_do() -> Non
 
 
 def _learner(**kw: object) -> Learner:
+    kw.setdefault("hand_backward", True)  # the opt-in fast path
     return Learner(TrainConfig(**kw), SPEC, torch.Generator().manual_seed(0))  # type: ignore[arg-type]
 
 

@@ -333,12 +333,14 @@ class TrainConfig(_Frozen):
     device: str = Field("cpu", description="torch device: cpu, cuda, cuda:1, ...")
     torch_threads: int = Field(1, ge=1, le=256, description="torch.set_num_threads for the run.")
     hand_backward: bool = Field(
-        True, description="Compute the update's gradients with the hand-written backward "
-        "passes of mcec.algos.backprop, and step each network on the flat buffers of "
-        "mcec.algos.flat, where they apply (unshared MLP actors with the tanh head and MLP "
-        "critics, ReLU or tanh, no set-network terms, no hooks): the same products as "
-        "autograd without its graph, 1.13-1.16x the update's speed at 64 wide "
-        "(docs/performance.md). Equal to autograd's update to rounding. false: autograd always."
+        False, description="Opt-in fast path, on private torch kernels: the update's gradients "
+        "by the hand-written backward passes of mcec.algos.backprop, each network stepped on "
+        "the flat buffers of mcec.algos.flat where they apply (unshared MLP actors with the "
+        "tanh head and MLP critics, ReLU or tanh, no set-network terms, no hooks), and "
+        "elsewhere Adam's fused kernel and the soft update's foreach kernel called directly. "
+        "Equal to the default autograd update to rounding, 1.13-1.19x its speed at 64 wide "
+        "(docs/performance.md). false (the default): autograd, Optimizer.step and public "
+        "torch calls only."
     )
     env_overrides: dict[str, Any] = Field(
         default_factory=dict, description="Dotted env overrides the run applies on top of the "

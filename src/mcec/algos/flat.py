@@ -202,3 +202,65 @@ def contiguous(state: object) -> object:
     if isinstance(state, list):
         return [contiguous(v) for v in state]
     return state
+
+
+def fused_adam_step(opt: torch.optim.Optimizer) -> None:
+    """``opt.step()``. For a fused single-group Adam whose state exists and which has no hooks,
+    the two kernels ``step`` itself ends in (``_foreach_add_`` on the step counts, then
+    ``_fused_adam_``), called directly: ``Optimizer.step``'s Python bookkeeping is ~0.15 ms, as
+    long as the kernel for these small networks."""
+    group = opt.param_groups[0]
+    params: list[Tensor] = group["params"]
+    if not all(p.is_contiguous() for p in params):
+        # mcec.algos.flat's views: PyTorch's fused Adam would read them as contiguous
+        raise RuntimeError("Adam step on non-contiguous parameters (flat buffers not released)")
+    if not fused_adam_applies(opt):
+        own_steps(opt)
+        opt.step()
+        return
+    grads = [p.grad for p in params if p.grad is not None]
+    states = [opt.state.get(p) for p in params]
+    if len(grads) < len(params) or any(not st for st in states):
+        own_steps(opt)
+        opt.step()  # skipped parameters, or the first step (it creates the state)
+        return
+    beta1, beta2 = group["betas"]
+    steps = [st["step"] for st in states]  # type: ignore[index]
+    _count_step(states, steps)  # type: ignore[arg-type]
+    torch._fused_adam_(
+        params, grads, [st["exp_avg"] for st in states],  # type: ignore[index]
+        [st["exp_avg_sq"] for st in states], [], steps,  # type: ignore[index]
+        amsgrad=False, lr=group["lr"], beta1=beta1, beta2=beta2,
+        weight_decay=group["weight_decay"], eps=group["eps"], maximize=False,
+        grad_scale=None, found_inf=None)
+
+
+def _count_step(states: list[dict[str, Tensor]], steps: list[Tensor]) -> None:
+    """Add 1 to every parameter's Adam step count. The parameters of one optimizer step
+    together, so on CPU, where their counts agree, they share one tensor (``steps`` is updated
+    to it) and one ``add_`` moves all of them: ``_foreach_add_`` on CPU scalars falls back to
+    one ``add_`` per parameter. Counts that differ (a step that skipped a parameter without a
+    gradient) and counts on a GPU (a real foreach kernel, and comparing them would sync) are
+    added by ``_foreach_add_``."""
+    first = steps[0]
+    if any(s is not first for s in steps):
+        if first.device.type != "cpu" or len({float(s) for s in steps}) > 1:
+            # once per tensor: counts this function made one tensor must not move twice
+            torch._foreach_add_(list({id(s): s for s in steps}.values()), 1)
+            return
+        for i, st in enumerate(states):
+            st["step"] = steps[i] = first
+    first.add_(1)
+
+
+def own_steps(opt: torch.optim.Optimizer) -> None:
+    """Give every parameter its own step count again before ``opt.step()``, which adds 1 to
+    each parameter's count: on counts that :func:`_count_step` made one tensor it would add
+    once per parameter."""
+    seen: set[int] = set()
+    for st in opt.state.values():
+        step = st.get("step")
+        if isinstance(step, Tensor):
+            if id(step) in seen:
+                st["step"] = step.clone()
+            seen.add(id(step))

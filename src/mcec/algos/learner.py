@@ -46,7 +46,8 @@ def clip_grad_per_network(params: list[nn.Parameter], max_norm: float) -> Tensor
     # min(1, max_norm / (norm + 1e-6)) with the ops `max_norm / tensor` runs, in place
     scale = norm.add(1e-6).reciprocal_().mul_(max_norm).clamp_(max=1.0)
     views = {d: scale.view(_VIEWS[d]) for d in {g.dim() for g in grads}}
-    torch._foreach_mul_(grads, [views[g.dim()] for g in grads])
+    for g in grads:  # a few tensors per network: the public in-place product
+        g.mul_(views[g.dim()])
     return norm
 
 
@@ -59,67 +60,6 @@ def _drop_grads(params: list[nn.Parameter]) -> None:
     bookkeeping, which cost more than the assignments themselves."""
     for p in params:
         p.grad = None
-
-
-def _adam_step(opt: torch.optim.Optimizer) -> None:
-    """``opt.step()``. For a fused single-group Adam whose state exists and which has no hooks,
-    the two kernels ``step`` itself ends in (``_foreach_add_`` on the step counts, then
-    ``_fused_adam_``), called directly: ``Optimizer.step``'s Python bookkeeping is ~0.15 ms, as
-    long as the kernel for these small networks."""
-    group = opt.param_groups[0]
-    params: list[Tensor] = group["params"]
-    if not all(p.is_contiguous() for p in params):
-        # mcec.algos.flat's views: PyTorch's fused Adam would read them as contiguous
-        raise RuntimeError("Adam step on non-contiguous parameters (flat buffers not released)")
-    if not fused_adam_applies(opt):
-        _own_steps(opt)
-        opt.step()
-        return
-    grads = [p.grad for p in params if p.grad is not None]
-    states = [opt.state.get(p) for p in params]
-    if len(grads) < len(params) or any(not st for st in states):
-        _own_steps(opt)
-        opt.step()  # skipped parameters, or the first step (it creates the state)
-        return
-    beta1, beta2 = group["betas"]
-    steps = [st["step"] for st in states]  # type: ignore[index]
-    _count_step(states, steps)  # type: ignore[arg-type]
-    torch._fused_adam_(
-        params, grads, [st["exp_avg"] for st in states],  # type: ignore[index]
-        [st["exp_avg_sq"] for st in states], [], steps,  # type: ignore[index]
-        amsgrad=False, lr=group["lr"], beta1=beta1, beta2=beta2,
-        weight_decay=group["weight_decay"], eps=group["eps"], maximize=False,
-        grad_scale=None, found_inf=None)
-
-
-def _count_step(states: list[dict[str, Tensor]], steps: list[Tensor]) -> None:
-    """Add 1 to every parameter's Adam step count. The parameters of one optimizer step
-    together, so on CPU, where their counts agree, they share one tensor (``steps`` is updated
-    to it) and one ``add_`` moves all of them: ``_foreach_add_`` on CPU scalars falls back to
-    one ``add_`` per parameter. Counts that differ (a step that skipped a parameter without a
-    gradient) and counts on a GPU (a real foreach kernel, and comparing them would sync) are
-    added by ``_foreach_add_``."""
-    first = steps[0]
-    if any(s is not first for s in steps):
-        if first.device.type != "cpu" or len({float(s) for s in steps}) > 1:
-            torch._foreach_add_(steps, 1)
-            return
-        for i, st in enumerate(states):
-            st["step"] = steps[i] = first
-    first.add_(1)
-
-
-def _own_steps(opt: torch.optim.Optimizer) -> None:
-    """Give every parameter its own step count again before ``opt.step()``, which adds 1 to
-    each parameter's count: on counts that :func:`_count_step` made one tensor it would add
-    once per parameter."""
-    seen: set[int] = set()
-    for st in opt.state.values():
-        step = st.get("step")
-        if isinstance(step, Tensor):
-            if id(step) in seen:
-                st["step"] = step.clone()
-            seen.add(id(step))
 
 
 class Learner:
@@ -315,7 +255,10 @@ class Learner:
             self._release_flats()  # the optimizer's own step must not see the flat views
         elif clip is not None:
             clip_grad_per_network(self._params(net), clip)
-        _adam_step(opt)
+        if self.cfg.hand_backward:
+            flat_mod.fused_adam_step(opt)  # the kernel without Optimizer.step's bookkeeping
+        else:
+            opt.step()
 
     def _flat_nets(self) -> dict[str, FlatNet]:
         """The four networks' :class:`~mcec.algos.flat.FlatNet` (:func:`flat.refresh`)."""
@@ -472,7 +415,11 @@ class Learner:
         if actors:
             targets += self._params(self.actor_target)
             online += self._params(self.actor)
-        torch._foreach_lerp_(targets, online, self.cfg.tau)
+        if self.cfg.hand_backward:
+            torch._foreach_lerp_(targets, online, self.cfg.tau)
+            return
+        for t, p in zip(targets, online, strict=True):
+            t.lerp_(p, self.cfg.tau)
 
     def _params(self, net: nn.Module) -> list[nn.Parameter]:
         """``list(net.parameters())``, listed once per network: an update asks for it ten
@@ -518,5 +465,8 @@ class Learner:
                 for k, v in st.items():
                     if isinstance(v, Tensor) and not v.is_contiguous():
                         st[k] = v.contiguous()
+            # a checkpoint of the fast path holds one step count shared by the parameters,
+            # which Optimizer.step would advance once per parameter
+            flat_mod.own_steps(opt)
         self.num_updates = int(d["num_updates"])
         self.gen.set_state(d["generator"])

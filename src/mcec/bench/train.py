@@ -147,12 +147,15 @@ MATMUL_N = 2048
 
 def measure(cfg: TrainConfig, spec: AgentSpec, seconds: float) -> dict[str, float]:
     """Updates/s (each: sample a batch from a 20k-transition buffer, one update) of the batched
-    learner and both loops, and the GFLOP/s of a large matmul, measured in turns
-    (:func:`mcec.bench.timing.rates`) so that all four see the same machine load."""
+    learner, of the same learner on the opt-in fast path (``hand_backward``) and of both loops,
+    and the GFLOP/s of a large matmul, measured in turns (:func:`mcec.bench.timing.rates`) so
+    that all five see the same machine load."""
     gen = torch.Generator().manual_seed(0)
     buf = random_buffer(spec, 20_000, gen)
     w = cfg.batch_size
     learner = Learner(cfg, spec, torch.Generator().manual_seed(1))
+    fast = Learner(cfg.model_copy(update={"hand_backward": True}), spec,
+                   torch.Generator().manual_seed(1))
     flops = update_flops(learner, buf.sample(w, gen))
     literal, shared = LoopMADDPG(cfg, spec, False), LoopMADDPG(cfg, spec, True)
     n = MATMUL_N
@@ -160,11 +163,13 @@ def measure(cfg: TrainConfig, spec: AgentSpec, seconds: float) -> dict[str, floa
     out = torch.empty(n, n)
     r = rates({
         "batched": lambda: learner.update(buf.sample(w, gen)),
+        "fast": lambda: fast.update(buf.sample(w, gen)),
         "loop": lambda: literal.update(buf.sample(w, gen)),
         "loop_shared": lambda: shared.update(buf.sample(w, gen)),
         "matmul": lambda: torch.mm(a, b, out=out),
     }, seconds)
-    return {"batched": r["batched"], "loop": r["loop"], "loop_shared": r["loop_shared"],
+    return {"batched": r["batched"], "fast": r["fast"], "loop": r["loop"],
+            "loop_shared": r["loop_shared"],
             "flops": flops, "gflops": r["batched"] * flops / 1e9,
             "matmul": r["matmul"] * 2 * n**3 / 1e9}
 
@@ -183,17 +188,19 @@ def main(seconds: float = 2.0, threads: int = 1, overrides: dict[str, object] | 
     default = base.network.actor_hidden
     print(f"MADDPG update, M={PAPER_SPEC.num_agents}, batch {base.batch_size}, obs "
           f"{PAPER_SPEC.obs_dim}, joint-obs critics, torch threads {threads}")
-    print(f"{'hidden':>10} {'batched up/s':>13} {'loop up/s':>10} {'ratio':>6} "
+    print(f"{'hidden':>10} {'batched up/s':>13} {'fast':>7} {'loop up/s':>10} {'ratio':>6} "
           f"{'loop1 up/s':>11} {'ratio1':>7} {'MFLOP/up':>9} {'GFLOP/s':>8} {'mm GFLOP/s':>11} "
           f"{'% mm':>5}")
     for hidden, r in rows:
         mark = " (default)" if hidden == default else ""
-        print(f"{'x'.join(map(str, hidden)):>10} {r['batched']:13.1f} {r['loop']:10.1f} "
+        print(f"{'x'.join(map(str, hidden)):>10} {r['batched']:13.1f} "
+              f"{r['fast'] / r['batched']:6.2f}x {r['loop']:10.1f} "
               f"{r['batched'] / r['loop']:6.2f} {r['loop_shared']:11.1f} "
               f"{r['batched'] / r['loop_shared']:7.2f} {r['flops'] / 1e6:9.1f} "
               f"{r['gflops']:8.1f} {r['matmul']:11.1f} {100 * r['gflops'] / r['matmul']:5.1f}"
               f"{mark}")
-    print("loop: Algorithm 1 as written (target actions of all agents inside the agent loop); "
-          f"loop1: target actions computed once per update; mm: {MATMUL_N}^3 fp32 matmul; "
-          "all four measured in turns of 0.1 s")
+    print("batched: the default update (autograd, Optimizer.step); fast: the opt-in "
+          "hand_backward path's updates/s over batched's; loop: Algorithm 1 as written (target "
+          "actions of all agents inside the agent loop); loop1: target actions computed once per "
+          f"update; mm: {MATMUL_N}^3 fp32 matmul; all five measured in turns of 0.1 s")
     return 0
