@@ -37,6 +37,9 @@ train:
   keep_checkpoints: 1
   save_buffer: true
   tensorboard: true
+  # What these runs trained with (the trainer's default until 2026-12-22, when it became
+  # opt-in; equal to the default update to rounding). Added after the runs, to keep their ids.
+  hand_backward: true
 eval:
   seeds: 10
   layouts: 5
