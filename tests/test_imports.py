@@ -29,7 +29,8 @@ def _type_only(tree: ast.Module) -> set[int]:
     """ids of the import nodes under ``if TYPE_CHECKING:``."""
     ids: set[int] = set()
     for node in ast.walk(tree):
-        if isinstance(node, ast.If) and "TYPE_CHECKING" in ast.unparse(node.test):
+        if isinstance(node, ast.If) and ast.unparse(node.test) in ("TYPE_CHECKING",
+                                                                    "typing.TYPE_CHECKING"):
             ids |= {id(n) for b in node.body for n in ast.walk(b)}
     return ids
 

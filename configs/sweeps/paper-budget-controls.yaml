@@ -35,6 +35,9 @@ train:
   keep_checkpoints: 1
   save_buffer: true
   tensorboard: true
+  # What these runs trained with (the trainer's default until 2026-12-22, when it became
+  # opt-in; equal to the default update to rounding). Added after the runs, to keep their ids.
+  hand_backward: true
 grid:  # easiest first: (c), (a), (b), then the paper's setting
   charging.hover_speed_fraction: [1.0, 0.1]
   charging.radius_m: [30.0, 10.0]

@@ -338,7 +338,7 @@ class TrainConfig(_Frozen):
         "the flat buffers of mcec.algos.flat where they apply (unshared MLP actors with the "
         "tanh head and MLP critics, ReLU or tanh, no set-network terms, no hooks), and "
         "elsewhere Adam's fused kernel and the soft update's foreach kernel called directly. "
-        "Equal to the default autograd update to rounding, 1.13-1.19x its speed at 64 wide "
+        "Equal to the default autograd update to rounding, 1.13-1.25x its speed at 64 wide "
         "(docs/performance.md). false (the default): autograd, Optimizer.step and public "
         "torch calls only."
     )

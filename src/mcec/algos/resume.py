@@ -71,15 +71,19 @@ def factory(make_env: EnvFactory | None, env_cfg: EnvConfig | None, where: objec
     return bssn_factory(env_cfg)
 
 
-def restart(run_dir: Path) -> dict[str, Any]:
-    """The config.yaml of a run that starts again from episode 0; clears its outputs."""
+def read_config(run_dir: Path) -> dict[str, Any]:
+    """A run folder's config.yaml (``train:`` and ``env:``)."""
     data = yaml.safe_load((run_dir / "config.yaml").read_text()) or {}
+    return data if isinstance(data, dict) else {}
+
+
+def restart(run_dir: Path) -> None:
+    """Clear the outputs of a run that starts again from episode 0 with its config.yaml."""
     warnings.warn(f"{run_dir}: no checkpoint; the run starts again from episode 0 with its "
                   "config.yaml", RuntimeWarning, stacklevel=3)
     for name in ("metrics.csv", "eval.csv", "summary.json"):
         (run_dir / name).unlink(missing_ok=True)
     shutil.rmtree(run_dir / "tb", ignore_errors=True)
-    return data
 
 
 def abandon_newer(ckpt: Path) -> None:

@@ -98,6 +98,7 @@ class Trainer:
                           "(whole rounds)", UserWarning, stacklevel=2)
         configure_threads(cfg.torch_threads)
         check_device(cfg.device)
+        features = make_features(cfg, env_cfg)  # refuses the BSSN aids without the env config
         self.env = wrap_for_training(make_env(cfg.num_envs), cfg, env_cfg)
         self.guided = self.env if isinstance(self.env, Guided) else None
         self.spec = AgentSpec.of(self.env)
@@ -112,7 +113,7 @@ class Trainer:
         self.episode_steps = int(steps)
         s_torch, s_explore, s_noise = np.random.SeedSequence(cfg.seed).spawn(3)
         gen = torch.Generator().manual_seed(int(s_torch.generate_state(1, np.uint32)[0]))
-        self.learner = Learner(cfg, self.spec, gen, cfg.device, make_features(cfg, env_cfg))
+        self.learner = Learner(cfg, self.spec, gen, cfg.device, features)
         uses_state = cfg.critic_scope == "joint" and cfg.critic_input == "state"
         self.buffer = ReplayBuffer(cfg.buffer_size, self.spec.num_agents, self.spec.obs_dim,
                                    self.spec.act_dim, self.spec.state_dim if uses_state else None,
@@ -147,10 +148,10 @@ class Trainer:
         checkpoint file inside ``RUN/checkpoints`` (:mod:`mcec.algos.resume`)."""
         run_dir, ckpt, payload = resume.locate(Path(path))
         if ckpt is None or payload is None:  # killed before its first checkpoint
-            data = resume.restart(run_dir)
-            cfg, env_cfg = resume.configs(data, run_dir)
-            return cls(cfg, resume.factory(make_env, env_cfg, run_dir), run_dir, env_cfg,
-                       progress)
+            cfg, env_cfg = resume.configs(resume.read_config(run_dir), run_dir)
+            factory = resume.factory(make_env, env_cfg, run_dir)
+            resume.restart(run_dir)  # only once the config is known to be good
+            return cls(cfg, factory, run_dir, env_cfg, progress)
         cfg, env_cfg = resume.configs(payload["config"], ckpt)
         episodes = int(payload["counters"]["episodes"])
         trainer = cls(cfg, resume.factory(make_env, env_cfg, ckpt), run_dir, env_cfg, progress,
@@ -227,10 +228,13 @@ class Trainer:
             if self.guided is not None:  # the warm-up is the controller's in every env
                 self.guided.n = b if warm else cfg.guided_envs
             sigma = self.noise.sigma(self.env_steps)
-            if not np.isfinite(actions).all():
+            played = actions[self.guided.n:] if self.guided is not None else actions
+            if not np.isfinite(played).all():  # the rows a controller replaces do not count
                 raise self._diverged("the actor's actions are")
             next_obs, rewards, term, _, infos = env.step(actions)
             actions = infos.get("actor_actions", actions)  # what a Guided env played
+            if not np.isfinite(actions).all():
+                raise self._diverged(f"{cfg.warmup_controller}'s actions are")
             # Store the *true* next observation (final_observation where an env just ended) and
             # only termination as terminal: truncation at the step limit bootstraps.
             done = infos["episode_done"]

@@ -38,6 +38,8 @@ class VecEnvWrapper:
         self.env = env
 
     def __getattr__(self, name: str) -> Any:
+        if name == "env":  # not set yet (copy, pickle): no recursion through it
+            raise AttributeError(name)
         return getattr(self.env, name)
 
     @property

@@ -4,7 +4,8 @@ PyYAML's ``safe_load`` keeps the last of two duplicate keys and reads ``1e-3``, 
 ``1.0e3`` as strings (YAML 1.1 wants a dot and a signed exponent: ``1.0e+3``). A config or sweep
 file is an experiment's record: here duplicate keys are errors, reported as
 :class:`mcec.config.ConfigError` with the file and line, and exponent numbers are read as YAML 1.2
-reads them, as floats (:class:`NumberLoader`, which ``--set`` values use too). A file that is not
+reads them, as floats (:class:`NumberLoader`, which ``--set`` values use too; like YAML 1.1 it
+also takes ``_`` between digits and needs a digit before the dot). A file that is not
 UTF-8 text and anchors whose expansion passes :data:`MAX_EXPANDED_NODES` (a "billion laughs" file
 would otherwise hang the loader's users) are errors as well.
 """
