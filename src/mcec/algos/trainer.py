@@ -232,9 +232,10 @@ class Trainer:
             if not np.isfinite(played).all():  # the rows a controller replaces do not count
                 raise self._diverged("the actor's actions are")
             next_obs, rewards, term, _, infos = env.step(actions)
-            actions = infos.get("actor_actions", actions)  # what a Guided env played
-            if not np.isfinite(actions).all():
-                raise self._diverged(f"{cfg.warmup_controller}'s actions are")
+            if self.guided is not None:  # store what the controller played
+                actions = infos["actor_actions"]
+                if not np.isfinite(actions).all():
+                    raise self._diverged(f"{cfg.warmup_controller}'s actions are")
             # Store the *true* next observation (final_observation where an env just ended) and
             # only termination as terminal: truncation at the step limit bootstraps.
             done = infos["episode_done"]

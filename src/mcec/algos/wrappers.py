@@ -151,8 +151,8 @@ class Guided(VecEnvWrapper):
 
     def step(self, actions: Any) -> StepResult:
         assert self.obs is not None, "reset() first"
-        actions = np.array(actions, dtype=np.float64, copy=True)
-        if self.n:
+        if self.n:  # the caller's array stays as it sent it
+            actions = np.array(actions, dtype=np.float64, copy=True)
             command = self.controller.act(self.obs, self.unwrapped)
             actions[:self.n] = hover_preimage(command[:self.n], self.deadzone)
         next_obs, rewards, term, trunc, info = self.env.step(actions)
