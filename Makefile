@@ -13,7 +13,7 @@ $(STAMP): pyproject.toml
 	python3 -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade "pip>=24"
 	sh scripts/install_torch.sh $(PY) $(TORCH_VERSION)
-	$(PY) -m pip install -q -e ".[dev,fast]"
+	$(PY) -m pip install -q -e ".[dev,fast,torchrl]"
 	touch $(STAMP)
 
 setup: $(STAMP)

@@ -63,7 +63,8 @@ def evaluate(controller: Any, preset: str | Path = "paper",
 def train(algo: str = "maddpg", preset: str | Path = "paper",
           overrides: Mapping[str, Any] | None = None, *, out: str | Path | None = None,
           progress: bool = False, **fields: Any) -> Path:
-    """Train ``algo`` (maddpg, iddpg, matd3) as ``mcec train``; returns the run folder.
+    """Train ``algo`` (maddpg, iddpg, matd3; mappo, ippo with mcec[torchrl]) as ``mcec train``;
+    returns the run folder.
 
     ``fields`` are :class:`mcec.algos.TrainConfig` fields (``episodes=400, seed=1``);
     ``overrides`` are dotted env keys. The run folder (default ``runs/train/ALGO-sSEED-TIME``)
@@ -71,12 +72,12 @@ def train(algo: str = "maddpg", preset: str | Path = "paper",
     """
     import time
 
-    from mcec.algos import TrainConfig, Trainer, bssn_factory
+    from mcec.algos import TrainConfig, bssn_factory, make_trainer
     from mcec.config import build, load_env_config
 
     cfg = build(TrainConfig, {**fields, "algo": algo}, prefix="train")
     env_cfg = load_env_config(load_env_config(preset, dict(overrides or {})), cfg.env_overrides)
     run = Path(out) if out is not None else Path("runs/train") / (
         f"{cfg.algo}-s{cfg.seed}-{time.strftime('%Y%m%d-%H%M%S')}")
-    Trainer(cfg, bssn_factory(env_cfg), run, env_cfg, progress).train()
+    make_trainer(cfg, bssn_factory(env_cfg), run, env_cfg, progress).train()
     return run

@@ -37,3 +37,24 @@ def test_learns_simple_spread(tmp_path: Path, algo: str) -> None:
     print(f"{algo} simple_spread episode reward: untrained {before:.1f}, trained {after:.1f}")
     assert np.isfinite(after)
     assert after > before + 0.25 * abs(before), (before, after)
+
+
+@pytest.mark.expensive
+def test_mappo_learns_simple_spread(tmp_path: Path) -> None:
+    """MAPPO from TorchRL's parts, on the same task: clearly above the untrained policy
+    (measured 2026-12-22: -25.8 untrained, -14.1 after 16,000 episodes, 400k frames, 9 min on a
+    loaded 2-core machine)."""
+    from mcec.algos.config import TrainConfig
+    from mcec.algos.ppo import PPOTrainer
+    from mcec.algos.ppo_config import PPOConfig
+
+    cfg = TrainConfig(algo="mappo", episodes=16_000, num_envs=32, gamma=0.99, eval_interval=0,
+                      eval_episodes=16, checkpoint_interval=0, tensorboard=False,
+                      ppo=PPOConfig(epochs=10, minibatches=2, init_log_std=-0.5))
+    tr = PPOTrainer(cfg, spread, tmp_path / "mappo")
+    seeds = held_out_seeds(16)
+    before = summarize(run_episodes(spread(16), tr.policy(), seeds))["episode_reward"]
+    after = tr.train()["episode_reward"]
+    print(f"mappo simple_spread episode reward: untrained {before:.1f}, trained {after:.1f}")
+    assert np.isfinite(after)
+    assert after > before + 0.25 * abs(before), (before, after)

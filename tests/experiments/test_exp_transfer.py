@@ -49,6 +49,8 @@ def test_runs_that_differ_only_in_the_eval_env_share_one_training(write_sweep: A
     del data["train"]["n_step"]  # identity-neutral at 1 (IDENTITY_NEUTRAL, test_exp_spec.py)
     del data["train"]["features"]["energy_estimate"]  # and at False
     del data["train"]["network"]["set_actor"]  # and at "shared"
+    del data["train"]["action_mode"]  # and at "velocity"
+    del data["train"]["ppo"]  # and at PPOConfig's defaults
     del data["eval"]["layouts"]  # and at 0
     del data["pretrained"]  # and at None
     text = json.dumps(data, sort_keys=True, separators=(",", ":"))

@@ -4,6 +4,8 @@ run), with the paper's Table 1 as defaults where the paper gives a value.
 Values the paper leaves open are choices explained in each field's description and in
 ``docs/training.md``. Variants are parameters: ``algo="iddpg"`` is the MADDPG trainer with local
 critics, ``algo="matd3"`` adds twin critics, delayed actor updates and target policy smoothing.
+``algo="mappo"`` and ``"ippo"`` are the on-policy trainers of :mod:`mcec.algos.ppo`, built from
+TorchRL's parts, with their own settings in ``ppo``.
 """
 
 from __future__ import annotations
@@ -12,7 +14,9 @@ from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, Strict, field_validator, model_validator
 
-Algo = Literal["maddpg", "iddpg", "matd3"]
+from mcec.algos.ppo_config import PPO_ALGOS, PPOConfig
+
+Algo = Literal["maddpg", "iddpg", "matd3", "mappo", "ippo"]
 CriticInput = Literal["joint-obs", "state"]
 
 
@@ -187,7 +191,9 @@ class TrainConfig(_Frozen):
     """
 
     algo: Algo = Field("maddpg", description="maddpg (eqs. 20-24), iddpg (local critics "
-                       "Q_j(o_j, a_j)), or matd3 (twin critics, delayed actor, smoothing).")
+                       "Q_j(o_j, a_j)), matd3 (twin critics, delayed actor, smoothing); mappo "
+                       "(PPO, centralised critic on the joint observation) or ippo (PPO, local "
+                       "critics), which need mcec[torchrl] (mcec.algos.ppo).")
     seed: int = Field(
         0, ge=0, lt=2**31, description="Seeds networks, sampling, noise and training envs."
     )
@@ -304,6 +310,20 @@ class TrainConfig(_Frozen):
         0.9, gt=0, le=1, description="Nodes at or above this energy fraction do not attract "
         "the shaping potential."
     )
+    action_mode: Literal["velocity", "target"] = Field(
+        "velocity", description="velocity: the paper's continuous velocity actions (eq. 12). "
+        "target (mappo and ippo only; a departure from the paper, named 'target actions'): each "
+        "UAV picks a node, a depot or 'stay' from a masked categorical policy and the env "
+        "flies it there (mcec.envs.target)."
+    )
+    ppo: PPOConfig = Field(
+        PPOConfig(), description="mappo and ippo only (mcec.algos.ppo_config). Of the other "
+        "fields they read seed, episodes, num_envs, gamma, grad_clip_norm, network "
+        "(actor_hidden, critic_hidden, activation, share_parameters), eval_*, checkpoint_*, "
+        "keep_checkpoints, keep_best, tensorboard, device, torch_threads and env_overrides; the "
+        "replay, noise and update-ratio fields are unused, and the options that change the "
+        "off-policy learner are refused."
+    )
     features: FeatureConfig = FeatureConfig()
     network: NetworkConfig = NetworkConfig()
     noise: NoiseConfig = NoiseConfig()
@@ -379,6 +399,25 @@ class TrainConfig(_Frozen):
         return v
 
     @model_validator(mode="after")
+    def _on_policy(self) -> TrainConfig:
+        if self.algo not in PPO_ALGOS:
+            if self.action_mode != "velocity":
+                raise ValueError(f"action_mode: {self.action_mode} needs algo mappo or ippo "
+                                 f"(a categorical policy); {self.algo} acts in velocities")
+            return self
+        defaults = TrainConfig.model_construct()
+        changed = [k for k in OFF_POLICY_OPTIONS if getattr(self, k) != getattr(defaults, k)]
+        if self.features.kind != "raw":
+            changed.append("features.kind")
+        if self.network.actor_head != "mlp":
+            changed.append("network.actor_head")
+        if changed:
+            raise ValueError(f"algo {self.algo}: {', '.join(changed)}: options of the off-policy "
+                             "trainer (maddpg, iddpg, matd3), which must stay at their "
+                             "defaults here")
+        return self
+
+    @model_validator(mode="after")
     def _buffer(self) -> TrainConfig:
         if self.network.actor_head == "pointer" and self.features.kind == "raw":
             raise ValueError("network.actor_head: pointer needs features.kind: egocentric or "
@@ -450,8 +489,13 @@ class TrainConfig(_Frozen):
 
     @property
     def critic_scope(self) -> Literal["joint", "local"]:
-        """IDDPG's critics see only their own agent: Q_j(o_j, a_j); the others are centralized."""
-        return "local" if self.algo == "iddpg" else "joint"
+        """IDDPG's and IPPO's critics see only their own agent; the others are centralized."""
+        return "local" if self.algo in ("iddpg", "ippo") else "joint"
+
+    @property
+    def on_policy(self) -> bool:
+        """Whether :class:`mcec.algos.ppo.PPOTrainer` trains this config (mappo, ippo)."""
+        return self.algo in PPO_ALGOS
 
     @property
     def twin_critics(self) -> bool:
@@ -470,3 +514,9 @@ class TrainConfig(_Frozen):
     def learning_starts(self) -> int:
         """Learning starts once the buffer holds this many transitions."""
         return max(self.batch_size, self.warmup_steps)
+
+
+OFF_POLICY_OPTIONS = ("critic_input", "n_step", "bc_alpha", "pointer_gradient", "cql_alpha",
+                      "prior_kl", "critic_warmup_updates", "hover_deadzone",
+                      "warmup_controller", "guided_envs", "node_shaping", "hand_backward")
+"""TrainConfig fields that change the off-policy learner; mappo and ippo refuse them."""

@@ -41,7 +41,8 @@ class LearnedPolicy:
 
     information: Information = "local"
 
-    def __init__(self, actor: AnyActor, name: str, obs_dim: int, num_agents: int,
+    def __init__(self, actor: AnyActor | torch.nn.Module, name: str, obs_dim: int,
+                 num_agents: int,
                  env_config: EnvConfig | None = None, device: str | torch.device = "cpu",
                  hover: float = 0.0) -> None:
         self.actor, self.name = actor, name
@@ -65,6 +66,34 @@ class LearnedPolicy:
         return hover_deadzone(a, self.hover)
 
 
+class TargetPolicy(LearnedPolicy):
+    """A target-action policy (``action_mode: target``, :mod:`mcec.envs.target`) behind the same
+    protocol: the argmax of its logits over the choices available in the controller's state
+    (dead nodes masked), flown there with the velocity commands of that module.
+
+    ``actor`` maps (B, M, obs_dim) to (B, M, K) logits. It reads the env's controller state
+    (:meth:`mcec.sim.core.BatchedCore.controller_state`, the information model's view) as the
+    heuristics do, so it needs the env in :meth:`act`.
+    """
+
+    information: Information = "global"
+
+    @torch.no_grad()
+    def act(self, obs: NDArray[np.float32], env: BSSNVecEnv | Any = None) -> NDArray[np.float64]:
+        from mcec.envs import target
+
+        if obs.ndim != 3 or obs.shape[1:] != (self.num_agents, self.obs_dim):
+            raise ValueError(f"policy {self.name!r} expects observations (B, {self.num_agents}, "
+                             f"{self.obs_dim}), got {tuple(obs.shape)}")
+        if env is None or self.env_config is None:
+            raise ValueError(f"policy {self.name!r} picks targets: act() needs the env")
+        state = env.core.controller_state()
+        mask = torch.as_tensor(target.action_mask(state, self.env_config))
+        logits = self.actor(torch.as_tensor(obs, dtype=torch.float32, device=self.device)).cpu()
+        choice = torch.where(mask, logits, -torch.inf).argmax(-1).numpy()
+        return target.commands(state, self.env_config, choice)
+
+
 def actor_from_payload(payload: dict[str, Any], env_cfg: EnvConfig | None = None,
                        source: object = "checkpoint",
                        ) -> tuple[AnyActor, TrainConfig, dict[str, Any]]:
@@ -82,8 +111,20 @@ def actor_from_payload(payload: dict[str, Any], env_cfg: EnvConfig | None = None
         env_data = payload["config"].get("env")
         env_cfg = EnvConfig.model_validate(env_data) if env_data is not None else None
     sp = payload["spaces"]
-    spec = AgentSpec(sp["num_agents"], sp["obs_shape"][0], sp["action_shape"][0],
-                     sp["state_dim"])
+    act_dim = (int(str(sp["action_bounds"]).split("-")[1]) if cfg.action_mode == "target"
+               else sp["action_shape"][0])  # K choices (ppo.target_fingerprint)
+    spec = AgentSpec(sp["num_agents"], sp["obs_shape"][0], act_dim, sp["state_dim"])
+    if cfg.on_policy:
+        from mcec.algos.ppo_config import require_torchrl
+
+        require_torchrl(f"{source}: a policy of algo {cfg.algo}")
+        from mcec.algos.ppo_networks import deterministic_actor
+
+        bounds = payload.get("action_bounds", (-1.0, 1.0))
+        actor: Any = deterministic_actor(cfg, spec, *bounds)
+        load_weights(actor.net, payload["learner"]["actor"], source, "actor")
+        actor.eval()
+        return actor, cfg, sp
     actor = make_actor(cfg, spec, make_features(cfg, env_cfg), torch.Generator())
     load_weights(actor, payload["learner"]["actor"], source, "actor")
     actor.eval()
@@ -122,6 +163,11 @@ def load_policy(path: str | Path, env_cfg: EnvConfig | None = None) -> LearnedPo
         from mcec.envs.vector import BSSNVecEnv
 
         actual = space_fingerprint(BSSNVecEnv(env_cfg, 1))
+        if cfg.action_mode == "target":
+            from mcec.envs.target import num_choices
+
+            actual = {**actual, "action_shape": [],
+                      "action_bounds": f"discrete-{num_choices(env_cfg)}", "actions": "target"}
         diff = fingerprint_mismatch(payload["spaces"], actual)
         if transfer:
             free = (TRANSFERABLE if cfg.network.set_actor == "shared"
@@ -158,8 +204,13 @@ def load_policy(path: str | Path, env_cfg: EnvConfig | None = None) -> LearnedPo
     if transfer:
         assert env_cfg is not None
         obs_dim, agents = actual["obs_shape"][0], actual["num_agents"]
-    return LearnedPolicy(actor, f"{cfg.algo}:{ckpt.parent.parent.name or ckpt.name}",
-                         obs_dim, agents, env_cfg or trained_on, hover=cfg.hover_deadzone)
+    name = f"{cfg.algo}:{ckpt.parent.parent.name or ckpt.name}"
+    if cfg.action_mode == "target":
+        net = actor.net  # the logits network of the DeterministicActor
+        assert isinstance(net, torch.nn.Module)
+        return TargetPolicy(net, name, obs_dim, agents, env_cfg or trained_on)
+    return LearnedPolicy(actor, name, obs_dim, agents, env_cfg or trained_on,
+                         hover=cfg.hover_deadzone)
 
 
 def legacy_depot(trained_on: EnvConfig, obs_dim: int) -> EnvConfig:

@@ -15,7 +15,6 @@ annealing and the update-to-data ratio all use them.
 from __future__ import annotations
 
 import json
-import time
 import warnings
 from pathlib import Path
 from typing import Any
@@ -38,6 +37,7 @@ from mcec.algos.guards import (
 )
 from mcec.algos.learner import Learner
 from mcec.algos.logger import RunLogger
+from mcec.algos.loop import run_rounds
 from mcec.algos.noise import ExplorationNoise
 from mcec.algos.nstep import NStepAccumulator, Step, Transition
 from mcec.algos.policy import LearnedPolicy
@@ -167,39 +167,8 @@ class Trainer:
     # ------------------------------------------------------------------ loop
     def train(self) -> dict[str, float]:
         """Run until ``cfg.episodes`` episodes; returns the final evaluation."""
-        from tqdm import tqdm
-
         cfg = self.cfg
-        t0, wall0 = time.perf_counter(), self.wall_s
-        bar = tqdm(total=cfg.played_episodes, initial=self.episodes, disable=not self.progress,
-                   unit="ep", dynamic_ncols=True)
-        try:
-            while self.episodes < cfg.episodes:
-                before = self.episodes
-                rows, stats = self._round()
-                self.wall_s = wall0 + time.perf_counter() - t0
-                for row in rows:
-                    row.update(stats, wall_s=round(self.wall_s, 3))
-                self.logger.episodes(rows, stats)
-                bar.update(len(rows))
-                if rows:
-                    reward = np.mean([r["episode_reward"] for r in rows])
-                    survival = np.mean([r.get("survival_rate", np.nan) for r in rows])
-                    bar.set_postfix(reward=f"{reward:.1f}", survival=f"{survival:.3f}",
-                                    refresh=False)
-                if _crossed(before, self.episodes, cfg.eval_interval):
-                    self.evaluate()
-                if _crossed(before, self.episodes, cfg.checkpoint_interval):
-                    self.save()
-                self.logger.flush()
-            final_eval = self.last_eval_episode != self.episodes
-            if final_eval:
-                self.evaluate()
-            if final_eval or self.last_save_episode != self.episodes:
-                self.save()  # (again) so that a resume knows the final evaluation happened
-        finally:
-            bar.close()
-            self.logger.close()
+        run_rounds(self)
         self._write_summary()
         if self.updates == 0 and cfg.episodes > 0:
             msg = (f"no update ran: {self.env_steps} env steps of training, and learning starts "
@@ -389,8 +358,3 @@ def selection_score(row: dict[str, Any]) -> tuple[float, ...]:
     if "survival_rate" in row:
         return (float(row["survival_rate"]), float(row.get("avg_residual_energy_j", 0.0)))
     return (float(row.get("episode_reward", 0.0)),)
-
-
-def _crossed(before: int, after: int, interval: int) -> bool:
-    """Whether a multiple of ``interval`` lies in (before, after]."""
-    return interval > 0 and after // interval > before // interval

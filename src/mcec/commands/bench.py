@@ -1,5 +1,6 @@
 """``mcec bench env``: agent-steps per second of the batched core and the PettingZoo adapter.
-``mcec bench train``: training updates per second, batched against a per-agent loop, and GFLOP/s.
+``mcec bench train``: training updates per second, batched against a per-agent loop, and GFLOP/s;
+with ``--against torchrl``, mcec beside TorchRL (MADDPG updates, the env wrapper, MAPPO's loop).
 Each figure is printed as a ratio against a reference measured in the same run, since absolute
 times drift from machine to machine (docs/performance.md)."""
 
@@ -16,6 +17,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("target", choices=["env", "train"], help="what to measure")
     p.add_argument("--seconds", type=float, default=2.0, help="time per measurement")
     p.add_argument("--threads", type=int, default=1, help="torch threads (bench train)")
+    p.add_argument("--against", choices=["torchrl"], default=None,
+                   help="bench train: measure beside TorchRL (needs mcec[torchrl])")
     p.set_defaults(func=run)
 
 
@@ -26,6 +29,15 @@ def run(args: argparse.Namespace) -> int:
         raise ConfigError(f"--seconds must be > 0, got {args.seconds}")
     if args.threads < 1:
         raise ConfigError(f"--threads must be >= 1, got {args.threads}")
+    if args.against is not None and args.target != "train":
+        raise ConfigError("--against: only with bench train")
+    if args.target == "train" and args.against == "torchrl":
+        from mcec.algos.ppo_config import require_torchrl
+
+        require_torchrl("bench train --against torchrl")
+        from mcec.bench.torchrl import main as torchrl_main
+
+        return torchrl_main(seconds=args.seconds, threads=args.threads)
     if args.target == "train":
         from mcec.bench.train import main as train_main
 

@@ -1,4 +1,5 @@
-"""``mcec train``: MADDPG / IDDPG / MATD3 on the batched simulator; writes a run folder.
+"""``mcec train``: MADDPG / IDDPG / MATD3, or MAPPO / IPPO (mcec[torchrl]), on the batched
+simulator; writes a run folder.
 
 A config file holds the env sections (as ``configs/paper.yaml``) and optionally a ``train:``
 section (:class:`mcec.algos.config.TrainConfig`). ``--set`` routes a key by its first part: a
@@ -19,11 +20,12 @@ from mcec.config import ConfigError
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("train", help="train MADDPG / IDDPG / MATD3 (see docs/training.md)",
-                       description=plain(__doc__))
+    p = sub.add_parser("train", help="train MADDPG / IDDPG / MATD3 / MAPPO / IPPO (see "
+                       "docs/training.md)", description=plain(__doc__))
     add_env_args(p)
-    p.add_argument("--algo", choices=["maddpg", "iddpg", "matd3"], default=None,
-                   help="algorithm (default: the config's, maddpg)")
+    p.add_argument("--algo", choices=["maddpg", "iddpg", "matd3", "mappo", "ippo"],
+                   default=None, help="algorithm (default: the config's, maddpg; mappo and ippo "
+                   "need mcec[torchrl])")
     p.add_argument("--seed", type=int, default=None, help="training seed (default 0)")
     p.add_argument("--device", default=None, help="torch device, e.g. cuda (default cpu)")
     p.add_argument("--out", type=Path, default=None,
@@ -68,7 +70,7 @@ def resolve_configs(preset: str, items: dict[str, Any], cli: dict[str, Any]) -> 
 
 
 def run(args: argparse.Namespace) -> int:
-    from mcec.algos import CheckpointError, Trainer, bssn_factory
+    from mcec.algos import CheckpointError, bssn_factory, make_trainer, resume_trainer
 
     progress = not args.no_progress
     try:
@@ -76,7 +78,7 @@ def run(args: argparse.Namespace) -> int:
             if args.overrides or args.algo or args.seed is not None or args.out or args.device:
                 raise ConfigError("--resume continues a run with its stored config: drop "
                                   "--set/--algo/--seed/--out/--device")
-            trainer = Trainer.resume(args.resume, progress=progress)
+            trainer = resume_trainer(args.resume, progress=progress)
         else:
             cli = {"algo": args.algo, "seed": args.seed, "device": args.device}
             train_cfg, env_cfg = resolve_configs(args.preset, overrides(args), cli)
@@ -86,7 +88,7 @@ def run(args: argparse.Namespace) -> int:
                 raise ConfigError(f"{out} already holds a run: use --resume {out} or "
                                   "another --out")
             writable(out)
-            trainer = Trainer(train_cfg, bssn_factory(env_cfg), out, env_cfg, progress)
+            trainer = make_trainer(train_cfg, bssn_factory(env_cfg), out, env_cfg, progress)
     except CheckpointError as exc:
         print(f"mcec train: {exc}", file=sys.stderr)
         return 2

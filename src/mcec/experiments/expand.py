@@ -47,7 +47,8 @@ def load_sweep(path: str | Path) -> tuple[SweepSpec, Path]:
     try:
         spec = build(SweepSpec, load_sweep_data(p))
     except ConfigError as exc:
-        raise ConfigError(f"{p}: {exc}") from None
+        where = "" if str(exc).startswith(str(p)) else f"{p}: "  # the YAML reader names it
+        raise ConfigError(f"{where}{exc}") from None
     return spec, p.resolve().parent
 
 

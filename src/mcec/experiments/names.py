@@ -22,7 +22,8 @@ from mcec.evaluation.tuning import TUNED_SUFFIX
 PAPER_NAMES = {"maddpg": "MCEC-MADDPG", "iddpg": "IDDPG"}
 """Algorithm -> the paper's name for it, used only for a configuration without departures."""
 
-ALGO_NAMES = {"maddpg": "MADDPG", "iddpg": "IDDPG", "matd3": "MATD3"}
+ALGO_NAMES = {"maddpg": "MADDPG", "iddpg": "IDDPG", "matd3": "MATD3", "mappo": "MAPPO",
+              "ippo": "IPPO"}
 
 OBSERVATION_TAGS = {"observation.global_nodes": "global obs",
                     "observation.see_teammates": "teammates",
@@ -31,10 +32,11 @@ OBSERVATION_TAGS = {"observation.global_nodes": "global obs",
                     "observation.node_frame": "node frame"}
 
 HYPERPARAMETERS = ("actor_lr", "critic_lr", "gamma", "tau", "batch_size", "buffer_size",
-                   "n_step", "utd_ratio", "reward_scale", "action_reg", "grad_clip_norm", "noise")
-"""TrainConfig fields of Table 1, the optimiser and the exploration noise xi of eq. (16), whose
-process the paper does not give: changing them tunes the method, it does not make another
-one."""
+                   "n_step", "utd_ratio", "reward_scale", "action_reg", "grad_clip_norm", "noise",
+                   "ppo")
+"""TrainConfig fields of Table 1, the optimiser, the exploration noise xi of eq. (16), whose
+process the paper does not give, and the PPO settings of mappo and ippo: changing them tunes the
+method, it does not make another one."""
 
 
 def _norm(name: str) -> str:
@@ -68,6 +70,8 @@ def departures(train: Mapping[str, Any], train_env: Mapping[str, Any] | None = N
     ``train_env`` with it adds a reward changed for training only and random training maps."""
     t, d = flatten(dict(train)), flatten(_defaults(str(train.get("algo", "maddpg"))))
     tags: list[str] = []
+    if t.get("action_mode", "velocity") != "velocity":
+        tags.append(f"{t['action_mode']} actions")
     if t.get("features.kind", "raw") != "raw":
         tags.append(str(t["features.kind"]))
         if t.get("network.set_actor", "shared") != "shared":

@@ -69,7 +69,7 @@ def _prepare(run: RunSpec, run_dir: Path) -> None:
 
 def _train(run: RunSpec, train_dir: Path) -> float:
     """Train (or continue training) a learned run; returns the training wall time in s."""
-    from mcec.algos import CheckpointError, TrainConfig, Trainer, bssn_factory
+    from mcec.algos import CheckpointError, TrainConfig, bssn_factory, make_trainer, resume_trainer
     from mcec.config import EnvConfig
 
     assert run.train is not None and run.train_env is not None
@@ -78,12 +78,12 @@ def _train(run: RunSpec, train_dir: Path) -> float:
     trainer = None
     if any((train_dir / "checkpoints").glob("ckpt-*.pt")):
         try:
-            trainer = Trainer.resume(train_dir)
+            trainer = resume_trainer(train_dir)
         except CheckpointError:
             shutil.rmtree(train_dir)
     if trainer is None:
-        trainer = Trainer(TrainConfig.model_validate(run.train), bssn_factory(env_cfg),
-                          train_dir, env_cfg)
+        trainer = make_trainer(TrainConfig.model_validate(run.train), bssn_factory(env_cfg),
+                               train_dir, env_cfg)
     trainer.train()
     return time.perf_counter() - t0
 

@@ -180,6 +180,10 @@ IDENTITY_NEUTRAL: tuple[tuple[tuple[str, ...], Any], ...] = (
     (("train", "n_step"), 1),
     (("train", "features", "energy_estimate"), False),
     (("train", "network", "set_actor"), "shared"),
+    (("train", "action_mode"), "velocity"),
+    (("train", "ppo"), {"lr": 5e-4, "clip_epsilon": 0.2, "gae_lambda": 0.95, "epochs": 10,
+                        "minibatches": 4, "entropy_coef": 0.01, "critic_coef": 1.0,
+                        "init_log_std": 0.0}),
     (("eval", "layouts"), 0),
     (("pretrained",), None),
 )
@@ -188,7 +192,8 @@ reproduces the runs made before the field. While a field has that value it is le
 run identity, so adding it keeps the earlier folders valid; any other value is a new run.
 List a field here only once a run with it at that value has been checked bit for bit against
 the code before it (weights, optimizer, buffer and RNG states of a 3-episode set-network
-training, docs/reproduce.md)."""
+training, docs/reproduce.md). ``train.ppo`` and ``train.action_mode`` (2026-12-22) are read by
+mappo and ippo only: the off-policy trainer never reads them."""
 
 
 def _identity(data: dict[str, Any]) -> str:

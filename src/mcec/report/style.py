@@ -7,14 +7,18 @@ from collections.abc import Iterable, Mapping
 
 from mcec.experiments.names import ALGO_NAMES, HEURISTIC_NAMES
 
-METHOD_ORDER = ("maddpg", "iddpg", "matd3", "partition-greedy", "kmeans", "two-layer", "njnp",
-                "edf", "idle", "random")
+LEARNED_ORDER = ("maddpg", "iddpg", "matd3", "mappo", "ippo")
+METHOD_ORDER = (*LEARNED_ORDER, "partition-greedy", "kmeans", "two-layer", "njnp", "edf", "idle",
+                "random")
 METHOD_LABELS = {**ALGO_NAMES, **HEURISTIC_NAMES}
 """Fallback names by method key. A run's own name comes from its configuration
 (:func:`mcec.experiments.names.run_label`, the index's ``label`` column): "MCEC-MADDPG" only
 for the paper's method."""
 _COLOURS = ("tab:red", "tab:blue", "tab:purple", "tab:green", "tab:orange", "tab:brown",
-            "tab:cyan", "tab:olive", "tab:gray", "tab:pink")
+            "tab:cyan", "tab:olive", "tab:gray", "tab:pink", "black", "gold")
+# The colours of the methods known before mappo and ippo stay as the committed figures have them.
+_COLOUR_ORDER = ("maddpg", "iddpg", "matd3", "partition-greedy", "kmeans", "two-layer", "njnp",
+                 "edf", "idle", "random", "mappo", "ippo")
 
 
 def label(method: str, labels: Mapping[str, str] | None = None) -> str:
@@ -26,7 +30,7 @@ def label(method: str, labels: Mapping[str, str] | None = None) -> str:
 
 def colour(method: str) -> str:
     # crc32, not hash(): str hashes change from process to process (PYTHONHASHSEED)
-    i = (METHOD_ORDER.index(method) if method in METHOD_ORDER
+    i = (_COLOUR_ORDER.index(method) if method in _COLOUR_ORDER
          else zlib.crc32(method.encode()) % len(_COLOURS))
     return _COLOURS[i % len(_COLOURS)]
 
@@ -42,9 +46,9 @@ def ordered(methods: Iterable[str]) -> list[str]:
     order, each tuned one right after its default, then any other tuned ones."""
     ms = set(methods)
     tuned = {m for m in ms if m.endswith("-tuned")}
-    learned = [m for m in ("maddpg", "iddpg", "matd3") if m in ms]
+    learned = [m for m in LEARNED_ORDER if m in ms]
     variants = sorted(ms - set(METHOD_ORDER) - tuned)
     heur: list[str] = []
-    for m in METHOD_ORDER[3:]:
+    for m in METHOD_ORDER[len(LEARNED_ORDER):]:
         heur += [x for x in (m, f"{m}-tuned") if x in ms]
     return learned + variants + heur + sorted(tuned - set(heur))

@@ -1,0 +1,49 @@
+"""The on-policy trainers' settings: ``TrainConfig.ppo`` (MAPPO and IPPO, :mod:`mcec.algos.ppo`).
+
+Defaults follow Yu et al. 2022 ("The Surprising Effectiveness of PPO in Cooperative Multi-Agent
+Games"), the MAPPO paper, for continuous control (MPE): clip 0.2, GAE lambda 0.95, advantage
+normalisation, an entropy bonus of 0.01, a gradient-norm clip. The paper gives no on-policy
+method; these are baselines beside it.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+
+from pydantic import BaseModel, ConfigDict, Field
+
+from mcec.config import ConfigError
+
+PPO_ALGOS = ("mappo", "ippo")
+"""The TrainConfig.algo values trained by :class:`mcec.algos.ppo.PPOTrainer`."""
+
+
+def require_torchrl(what: str) -> None:
+    """A one-line :class:`~mcec.config.ConfigError` when the extra mcec[torchrl] is missing."""
+    missing = [m for m in ("torchrl", "tensordict") if importlib.util.find_spec(m) is None]
+    if missing:
+        raise ConfigError(f"{what} needs TorchRL ({', '.join(missing)} not installed): pip "
+                          "install 'mcec[torchrl]'")
+
+
+class PPOConfig(BaseModel):
+    """Clipped PPO (Schulman et al. 2017) with GAE, as MAPPO (centralised critic) or IPPO."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid", allow_inf_nan=False,
+                              validate_default=True, strict=True)
+
+    lr: float = Field(5e-4, gt=0, le=1, description="Adam step size of actors and critics "
+                      "(MAPPO's MPE value is 7e-4; 5e-4 with 64-wide networks).")
+    clip_epsilon: float = Field(0.2, gt=0, le=1, description="PPO ratio clip epsilon.")
+    gae_lambda: float = Field(0.95, ge=0, le=1, description="GAE lambda (Schulman et al. 2016).")
+    epochs: int = Field(10, ge=1, le=100, description="Passes over each round's batch (MAPPO: "
+                        "10-15 on MPE).")
+    minibatches: int = Field(4, ge=1, le=4096, description="Minibatches per pass; the batch is "
+                             "num_envs x episode_steps transitions, split at random.")
+    entropy_coef: float = Field(0.01, ge=0, description="Weight of the entropy bonus.")
+    critic_coef: float = Field(1.0, gt=0, description="Weight of the value loss.")
+    init_log_std: float = Field(
+        0.0, ge=-5, le=2, description="The policy's starting log standard deviation, before "
+        "the tanh (a state-independent, learned parameter per UAV and action component, as in "
+        "MAPPO's continuous policies)."
+    )
