@@ -126,6 +126,7 @@ spec:
     keep_checkpoints: 1
     save_buffer: true
     tensorboard: true
+    hand_backward: true
   train_env: {}
   controllers: {}
   learned: {}
