@@ -167,3 +167,32 @@ def test_target_actions_train_reload_and_are_named(tmp_path: Path) -> None:
     assert departures(cfg.model_dump(mode="json")) == ["target actions"]
     with pytest.raises(ValueError, match="action_mode: target needs algo mappo or ippo"):
         TrainConfig(algo="maddpg", action_mode="target")
+
+
+def test_job_actions_with_the_node_scorer(tmp_path: Path) -> None:
+    """Job actions and the node scorer: uniform at the start, no weight sized by N, trains only
+    on decision frames, reloads as a job-keeping TargetPolicy, and is named for both."""
+    from mcec.algos.policy import TargetPolicy
+    from mcec.algos.ppo_networks import NodeScorer
+    from mcec.envs.target import TargetVecEnv, num_choices
+    from mcec.experiments.names import departures
+
+    cfg = ppo_cfg(action_mode="job", features={"kind": "set"})
+    tr = PPOTrainer(cfg, bssn_factory(ENV), tmp_path / "j", ENV)
+    assert isinstance(tr.net, NodeScorer)
+    obs = torch.randn(5, ENV.scenario.num_uavs, tr.spec.obs_dim)
+    assert tr.net(obs).shape == (5, ENV.scenario.num_uavs, num_choices(ENV))
+    assert torch.equal(tr.net(obs), torch.zeros(5, ENV.scenario.num_uavs, num_choices(ENV)))
+    n = ENV.scenario.num_nodes
+    assert all(n not in p.shape for p in tr.net.parameters())
+    out = tr.train()
+    assert out["charging_slot_fraction"] > 0
+    assert tr.spaces["actions"] == "job"
+    pol = load_policy(tmp_path / "j", ENV)
+    assert isinstance(pol, TargetPolicy) and pol.jobs
+    env = TargetVecEnv(ENV, 3)
+    obs_np, _ = env.reset(seed=9)
+    np.testing.assert_array_equal(pol.act(obs_np, env), tr.policy().act(obs_np, env))
+    assert departures(cfg.model_dump(mode="json")) == ["job actions", "set"]
+    with pytest.raises(ValueError, match=r"features\.kind"):
+        TrainConfig(algo="mappo", features={"kind": "set"})  # set view: target or job only

@@ -310,11 +310,14 @@ class TrainConfig(_Frozen):
         0.9, gt=0, le=1, description="Nodes at or above this energy fraction do not attract "
         "the shaping potential."
     )
-    action_mode: Literal["velocity", "target"] = Field(
+    action_mode: Literal["velocity", "target", "job"] = Field(
         "velocity", description="velocity: the paper's continuous velocity actions (eq. 12). "
         "target (mappo and ippo only; a departure from the paper, named 'target actions'): each "
         "UAV picks a node, a depot or 'stay' from a masked categorical policy and the env "
-        "flies it there (mcec.envs.target)."
+        "flies it there (mcec.envs.target). job (named 'job actions'): the same choices, each "
+        "kept until the job is done (the node charged to E_cap or dead, the battery full, one "
+        "slot of stay), so a UAV decides only when free. With target or job, features.kind: "
+        "set gives the actor a node scorer (mcec.algos.ppo_networks.NodeScorer)."
     )
     ppo: PPOConfig = Field(
         PPOConfig(), description="mappo and ippo only (mcec.algos.ppo_config). Of the other "
@@ -407,7 +410,8 @@ class TrainConfig(_Frozen):
             return self
         defaults = TrainConfig.model_construct()
         changed = [k for k in OFF_POLICY_OPTIONS if getattr(self, k) != getattr(defaults, k)]
-        if self.features.kind != "raw":
+        if self.features.kind != "raw" and not (self.features.kind == "set"
+                                                and self.action_mode != "velocity"):
             changed.append("features.kind")
         if self.network.actor_head != "mlp":
             changed.append("network.actor_head")

@@ -69,14 +69,36 @@ class LearnedPolicy:
 class TargetPolicy(LearnedPolicy):
     """A target-action policy (``action_mode: target``, :mod:`mcec.envs.target`) behind the same
     protocol: the argmax of its logits over the choices available in the controller's state
-    (dead nodes masked), flown there with the velocity commands of that module.
+    (dead nodes masked), or with ``sample_seed`` a draw from their softmax, flown there with
+    the velocity commands of that module.
 
     ``actor`` maps (B, M, obs_dim) to (B, M, K) logits. It reads the env's controller state
     (:meth:`mcec.sim.core.BatchedCore.controller_state`, the information model's view) as the
-    heuristics do, so it needs the env in :meth:`act`.
+    heuristics do, so it needs the env in :meth:`act`. With ``jobs`` (``action_mode: job``) it
+    keeps a :class:`mcec.envs.target.JobBook` as the training env did: a UAV decides only when
+    its job is done.
     """
 
     information: Information = "global"
+
+    def __init__(self, actor: torch.nn.Module, name: str, obs_dim: int, num_agents: int,
+                 env_config: EnvConfig | None = None, device: str | torch.device = "cpu",
+                 jobs: bool = False, sample_seed: int | None = None) -> None:
+        super().__init__(actor, name, obs_dim, num_agents, env_config, device)
+        self.jobs = jobs
+        self.book: Any = None
+        self.sample_seed = sample_seed
+        self.gen = None if sample_seed is None else torch.Generator().manual_seed(sample_seed)
+
+    def reset(self, env: BSSNVecEnv | Any, mask: NDArray[np.bool_]) -> None:
+        """Free every UAV of the envs that start a new episode; a batch that starts afresh
+        re-seeds the sampling generator (``sample_seed``), so its draws repeat."""
+        if self.gen is not None and self.sample_seed is not None and np.all(mask):
+            self.gen.manual_seed(self.sample_seed)
+        if self.book is not None and len(mask) == self.book.job.shape[0]:
+            self.book.reset(mask)
+        else:
+            self.book = None  # another batch size: made afresh at the next act()
 
     @torch.no_grad()
     def act(self, obs: NDArray[np.float32], env: BSSNVecEnv | Any = None) -> NDArray[np.float64]:
@@ -88,9 +110,24 @@ class TargetPolicy(LearnedPolicy):
         if env is None or self.env_config is None:
             raise ValueError(f"policy {self.name!r} picks targets: act() needs the env")
         state = env.core.controller_state()
-        mask = torch.as_tensor(target.action_mask(state, self.env_config))
+        if self.jobs:
+            if self.book is None or self.book.job.shape[0] != obs.shape[0]:
+                self.book = target.JobBook(self.env_config, obs.shape[0])
+            self.book.release(state)
+            allowed = self.book.mask(state)
+        else:
+            allowed = target.action_mask(state, self.env_config)
+        mask = torch.as_tensor(allowed)
         logits = self.actor(torch.as_tensor(obs, dtype=torch.float32, device=self.device)).cpu()
-        choice = torch.where(mask, logits, -torch.inf).argmax(-1).numpy()
+        masked = torch.where(mask, logits, -torch.inf)
+        if self.gen is None:
+            choice = masked.argmax(-1).numpy()
+        else:
+            probs = torch.softmax(masked, dim=-1).reshape(-1, masked.shape[-1])
+            choice = torch.multinomial(probs, 1, generator=self.gen).reshape(
+                masked.shape[:-1]).numpy()
+        if self.jobs:
+            choice = self.book.assign(choice)
         return target.commands(state, self.env_config, choice)
 
 
@@ -111,7 +148,7 @@ def actor_from_payload(payload: dict[str, Any], env_cfg: EnvConfig | None = None
         env_data = payload["config"].get("env")
         env_cfg = EnvConfig.model_validate(env_data) if env_data is not None else None
     sp = payload["spaces"]
-    act_dim = (int(str(sp["action_bounds"]).split("-")[1]) if cfg.action_mode == "target"
+    act_dim = (int(str(sp["action_bounds"]).split("-")[1]) if cfg.action_mode != "velocity"
                else sp["action_shape"][0])  # K choices (ppo.target_fingerprint)
     spec = AgentSpec(sp["num_agents"], sp["obs_shape"][0], act_dim, sp["state_dim"])
     if cfg.on_policy:
@@ -120,8 +157,8 @@ def actor_from_payload(payload: dict[str, Any], env_cfg: EnvConfig | None = None
         require_torchrl(f"{source}: a policy of algo {cfg.algo}")
         from mcec.algos.ppo_networks import deterministic_actor
 
-        bounds = payload.get("action_bounds", (-1.0, 1.0))
-        actor: Any = deterministic_actor(cfg, spec, *bounds)
+        low, high = payload.get("action_bounds", (-1.0, 1.0))
+        actor: Any = deterministic_actor(cfg, spec, low, high, env_cfg=env_cfg)
         load_weights(actor.net, payload["learner"]["actor"], source, "actor")
         actor.eval()
         return actor, cfg, sp
@@ -157,17 +194,18 @@ def load_policy(path: str | Path, env_cfg: EnvConfig | None = None) -> LearnedPo
     if trained_on is not None:
         trained_on = legacy_depot(trained_on, int(payload["spaces"]["obs_shape"][0]))
     cfg = TrainConfig.model_validate(payload["config"]["train"])
-    transfer = cfg.set_networks and env_cfg is not None
+    transfer = cfg.set_networks and env_cfg is not None and not cfg.on_policy
     if env_cfg is not None:
         from mcec.algos.vecenv import fingerprint_mismatch, space_fingerprint
         from mcec.envs.vector import BSSNVecEnv
 
         actual = space_fingerprint(BSSNVecEnv(env_cfg, 1))
-        if cfg.action_mode == "target":
+        if cfg.action_mode != "velocity":
             from mcec.envs.target import num_choices
 
             actual = {**actual, "action_shape": [],
-                      "action_bounds": f"discrete-{num_choices(env_cfg)}", "actions": "target"}
+                      "action_bounds": f"discrete-{num_choices(env_cfg)}",
+                      "actions": cfg.action_mode}
         diff = fingerprint_mismatch(payload["spaces"], actual)
         if transfer:
             free = (TRANSFERABLE if cfg.network.set_actor == "shared"
@@ -205,10 +243,12 @@ def load_policy(path: str | Path, env_cfg: EnvConfig | None = None) -> LearnedPo
         assert env_cfg is not None
         obs_dim, agents = actual["obs_shape"][0], actual["num_agents"]
     name = f"{cfg.algo}:{ckpt.parent.parent.name or ckpt.name}"
-    if cfg.action_mode == "target":
+    if cfg.action_mode != "velocity":
         net = actor.net  # the logits network of the DeterministicActor
         assert isinstance(net, torch.nn.Module)
-        return TargetPolicy(net, name, obs_dim, agents, env_cfg or trained_on)
+        return TargetPolicy(net, name, obs_dim, agents, env_cfg or trained_on,
+                            jobs=cfg.action_mode == "job",
+                            sample_seed=cfg.seed if cfg.ppo.eval_choice == "sample" else None)
     return LearnedPolicy(actor, name, obs_dim, agents, env_cfg or trained_on,
                          hover=cfg.hover_deadzone)
 

@@ -80,16 +80,20 @@ class PPOTrainer:
         self.spec, self.spaces = AgentSpec.of(vec), space_fingerprint(vec)
         box = vec.single_action_space
         self.low, self.high = float(np.min(box.low)), float(np.max(box.high))
-        self.target = cfg.action_mode == "target"
+        self.target = cfg.action_mode != "velocity"
+        if cfg.ppo.delivery_reward and env_cfg is None:
+            raise ValueError("ppo.delivery_reward needs the BSSN env (its nodes)")
         if self.target and env_cfg is None:
-            raise ValueError("action_mode: target needs the BSSN env (its nodes and depots)")
+            raise ValueError(f"action_mode: {cfg.action_mode} needs the BSSN env (its nodes and "
+                             "depots)")
         self.env: BSSNTorchRLEnv | VecTorchRLEnv = (
-            BSSNTorchRLEnv(env_cfg, cfg.num_envs, actions=cfg.action_mode)
+            BSSNTorchRLEnv(env_cfg, cfg.num_envs, actions=cfg.action_mode,
+                           delivery_weight=cfg.ppo.delivery_reward)
             if env_cfg is not None else VecTorchRLEnv(make_env(cfg.num_envs)))
         if self.target:
             k = int(self.env.num_choices)
             self.spec = AgentSpec(self.spec.num_agents, self.spec.obs_dim, k, self.spec.state_dim)
-            self.spaces = target_fingerprint(self.spaces, k)
+            self.spaces = target_fingerprint(self.spaces, k, cfg.action_mode)
         steps = getattr(self.env, "episode_steps", None)
         if steps is None:
             raise ValueError("the env must say its episode length (attribute episode_steps)")
@@ -97,7 +101,7 @@ class PPOTrainer:
         s_torch, s_batch = np.random.SeedSequence(cfg.seed).spawn(2)
         torch.manual_seed(int(s_torch.generate_state(1, np.uint32)[0]))
         self.gen = torch.Generator().manual_seed(int(s_batch.generate_state(1, np.uint32)[0]))
-        self.net = actor_net(cfg, self.spec)
+        self.net = actor_net(cfg, self.spec, env_cfg)
         action_spec = self.env.full_action_spec[("agents", "action")]
         if self.target:  # logits over the K choices, the unavailable ones masked out
             self.policy_module = ProbabilisticActor(
@@ -203,6 +207,11 @@ class PPOTrainer:
             self.loss.value_estimator(data, params=self.loss.critic_network_params,
                                       target_params=self.loss.target_critic_network_params)
         flat = data.reshape(-1)
+        if cfg.action_mode == "job":
+            # Only frames where some UAV decides carry a gradient: a busy UAV's mask allows one
+            # choice (probability 1). The advantages above used every frame.
+            mask = flat.get(("agents", "action_mask"))
+            flat = flat[(mask.sum(-1) > 1).any(-1)]
         sums = {k: 0.0 for k in STAT_KEYS}
         n = 0
         for _ in range(cfg.ppo.epochs):
@@ -235,7 +244,10 @@ class PPOTrainer:
         if self.target:
             assert self.env_cfg is not None
             return TargetPolicy(self.net, f"{self.cfg.algo}@{self.episodes}", self.spec.obs_dim,
-                                self.spec.num_agents, self.env_cfg, self.cfg.device)
+                                self.spec.num_agents, self.env_cfg, self.cfg.device,
+                                jobs=self.cfg.action_mode == "job",
+                                sample_seed=(self.cfg.seed if self.cfg.ppo.eval_choice == "sample"
+                                             else None))
         actor = DeterministicActor(self.net, torch.full((self.spec.act_dim,), self.low),
                                    torch.full((self.spec.act_dim,), self.high))
         return LearnedPolicy(actor, f"{self.cfg.algo}@{self.episodes}", self.spec.obs_dim,
@@ -298,9 +310,10 @@ class PPOTrainer:
         return save_checkpoint(path, self.state_dict(), keep=self.cfg.keep_checkpoints)
 
 
-def target_fingerprint(spaces: dict[str, Any], k: int) -> dict[str, Any]:
-    """The fingerprint of a target-action env: the velocity env's, with the K choices."""
-    return {**spaces, "action_shape": [], "action_bounds": f"discrete-{k}", "actions": "target"}
+def target_fingerprint(spaces: dict[str, Any], k: int, mode: str = "target") -> dict[str, Any]:
+    """The fingerprint of a target- or job-action env: the velocity env's, with the K
+    choices."""
+    return {**spaces, "action_shape": [], "action_bounds": f"discrete-{k}", "actions": mode}
 
 
 def _warn_partial(cfg: TrainConfig) -> None:

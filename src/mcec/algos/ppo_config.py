@@ -9,6 +9,7 @@ method; these are baselines beside it.
 from __future__ import annotations
 
 import importlib.util
+from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
@@ -46,4 +47,17 @@ class PPOConfig(BaseModel):
         0.0, ge=-5, le=2, description="The policy's starting log standard deviation, before "
         "the tanh (a state-independent, learned parameter per UAV and action component, as in "
         "MAPPO's continuous policies)."
+    )
+    delivery_reward: float = Field(
+        0.0, ge=0, description="Weight of a training reward added to eq. 14's: each UAV is paid "
+        "its share of the energy stored in the nodes it charged, / E_cap, times 2 (1 - the "
+        "node's level), mcec.envs.torchrl.delivery_credit (beyond the paper, named 'delivery "
+        "reward'; BSSN only). Eq. 14 is still the reward logged and reported."
+    )
+    eval_choice: Literal["mode", "sample"] = Field(
+        "mode", description="Target and job actions: how the evaluated policy chooses. mode: the "
+        "most probable available choice; sample: a draw from the policy, from a generator "
+        "seeded with the run's seed at the start of every evaluation batch (reproducible). A "
+        "categorical policy still spread over many nodes has a mode that is not the policy: "
+        "every UAV of a nearly uniform one makes the same choice."
     )

@@ -1,5 +1,7 @@
 """The networks of MAPPO and IPPO (:mod:`mcec.algos.ppo`): TorchRL's ``MultiAgentMLP`` actor with
-a state-independent scale, and its deterministic view for evaluation."""
+a state-independent scale, and its deterministic view for evaluation; for target and job
+actions with ``features.kind: set``, :class:`NodeScorer`, which gives every node a logit from
+one shared network."""
 
 from __future__ import annotations
 
@@ -9,17 +11,75 @@ from torch import nn
 from torchrl.modules import MultiAgentMLP
 
 from mcec.algos.config import TrainConfig
+from mcec.algos.features import SET_NODE_FEATURES, TEAM_FEATURES, NodeFeatures
 from mcec.algos.vecenv import AgentSpec
+from mcec.config import EnvConfig
+from mcec.sim.observation import HEAD_DEPOT
 
 ACTIVATIONS: dict[str, type[nn.Module]] = {"relu": nn.ReLU, "tanh": nn.Tanh, "elu": nn.ELU,
                                            "leaky_relu": nn.LeakyReLU}
 
 
-def actor_net(cfg: TrainConfig, spec: AgentSpec) -> nn.Sequential:
+class NodeScorer(nn.Module):
+    """Target logits from the set view of the observation: (..., M, obs_dim) -> (..., M, K),
+    K = N nodes + D depots + 1 (stay), every UAV with the same weights.
+
+    A UAV's context is an MLP of its own entries (position, battery, nearest depot) and of the
+    mean and maximum of its teammates' :data:`~mcec.algos.features.TEAM_FEATURES`. Node k's
+    logit is a shared MLP of node k's :data:`~mcec.algos.features.SET_NODE_FEATURES` (offset,
+    distance, energy, age, dead, nearest teammate) next to that context, the pointer of Vinyals
+    et al. 2015 with a concatenation score; the depots' and stay's logits are a linear map of the
+    context. Both output layers start at zero, so the untrained policy is uniform over the
+    available choices. No weight depends on N.
+    """
+
+    def __init__(self, features: NodeFeatures, num_depots: int, hidden: list[int],
+                 activation: type[nn.Module]) -> None:
+        super().__init__()
+        self.features = features
+        width = hidden[-1]
+        ctx_in = HEAD_DEPOT + 2 * len(TEAM_FEATURES)
+        self.context = _mlp(ctx_in, hidden, activation)
+        self.node = nn.Sequential(_mlp(len(SET_NODE_FEATURES) + width, hidden, activation),
+                                  nn.Linear(width, 1))
+        self.rest = nn.Linear(width, num_depots + 1)
+        for head in (self.node[-1], self.rest):
+            assert isinstance(head, nn.Linear)
+            nn.init.zeros_(head.weight)
+            nn.init.zeros_(head.bias)
+
+    def forward(self, obs: torch.Tensor) -> torch.Tensor:
+        own, nodes, mates = self.features.set_view(obs)
+        if mates.shape[-2]:
+            pooled = torch.cat([mates.mean(dim=-2), mates.amax(dim=-2)], dim=-1)
+        else:
+            pooled = own.new_zeros((*own.shape[:-1], 2 * len(TEAM_FEATURES)))
+        ctx = self.context(torch.cat([own, pooled], dim=-1))  # (..., width)
+        tokens = torch.cat([nodes, ctx.unsqueeze(-2).expand(*nodes.shape[:-1], -1)], dim=-1)
+        return torch.cat([self.node(tokens).squeeze(-1), self.rest(ctx)], dim=-1)
+
+
+def _mlp(n_in: int, hidden: list[int], activation: type[nn.Module]) -> nn.Sequential:
+    layers: list[nn.Module] = []
+    for width in hidden:
+        layers += [nn.Linear(n_in, width), activation()]
+        n_in = width
+    return nn.Sequential(*layers)
+
+
+def actor_net(cfg: TrainConfig, spec: AgentSpec, env_cfg: EnvConfig | None = None) -> nn.Module:
     """The policy's network: (..., M, obs_dim) -> (loc, scale), each (..., M, act_dim); with
-    target actions, -> logits (..., M, K), K = ``spec.act_dim`` choices."""
+    target or job actions, -> logits (..., M, K), K = ``spec.act_dim`` choices: a
+    :class:`NodeScorer` with ``features.kind: set`` (which needs ``env_cfg``), else an MLP."""
     hidden = list(cfg.network.actor_hidden)
-    if cfg.action_mode == "target":
+    if cfg.action_mode != "velocity" and cfg.features.kind == "set":
+        if env_cfg is None:
+            raise ValueError("features.kind: set needs the BSSN env config (its observation "
+                             "layout)")
+        feats = NodeFeatures.for_env(env_cfg, 0, 0, energy_estimate=cfg.features.energy_estimate)
+        return NodeScorer(feats, len(env_cfg.depot_positions), hidden,
+                          ACTIVATIONS[cfg.network.activation])
+    if cfg.action_mode != "velocity":
         return nn.Sequential(
             MultiAgentMLP(spec.obs_dim, spec.act_dim, spec.num_agents, centralized=False,
                           share_params=cfg.network.share_parameters, depth=len(hidden),
@@ -37,7 +97,7 @@ class DeterministicActor(nn.Module):
     """The trained policy without its noise, behind the off-policy actors' interface:
     (M, B, obs_dim) -> (M, B, act_dim), the TanhNormal's location mapped into the action box."""
 
-    def __init__(self, net: nn.Sequential, low: torch.Tensor, high: torch.Tensor) -> None:
+    def __init__(self, net: nn.Module, low: torch.Tensor, high: torch.Tensor) -> None:
         super().__init__()
         self.net = net
         self.register_buffer("low", low)
@@ -53,7 +113,8 @@ class DeterministicActor(nn.Module):
 
 
 def deterministic_actor(cfg: TrainConfig, spec: AgentSpec, low: float = -1.0,
-                        high: float = 1.0) -> DeterministicActor:
+                        high: float = 1.0, env_cfg: EnvConfig | None = None
+                        ) -> DeterministicActor:
     """An untrained :class:`DeterministicActor` of ``cfg``'s widths, for loading weights into."""
     lo, hi = torch.full((spec.act_dim,), low), torch.full((spec.act_dim,), high)
-    return DeterministicActor(actor_net(cfg, spec), lo, hi)
+    return DeterministicActor(actor_net(cfg, spec, env_cfg), lo, hi)

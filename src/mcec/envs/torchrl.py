@@ -16,7 +16,9 @@ batch of B environments and M UAVs:
 
 With ``actions="target"`` (:mod:`mcec.envs.target`), ``("agents", "action")`` is (B, M) int64 in
 [0, K), a node, a depot or "stay", and ``("agents", "action_mask")`` (B, M, K) bool says which
-choices are available, as TorchRL's ``MaskedCategorical`` reads it.
+choices are available, as TorchRL's ``MaskedCategorical`` reads it. ``actions="job"`` is the
+same with each UAV holding its choice until the job is done (:class:`mcec.envs.target.JobBook`):
+a busy UAV's mask allows only its job.
 
 Unlike :class:`mcec.envs.vector.BSSNVecEnv`, this env does not reset itself: TorchRL's
 collectors and ``rollout`` reset ended environments through ``_reset``, as for any ``EnvBase``.
@@ -43,7 +45,7 @@ from mcec.envs import target
 from mcec.envs.vector import ACTION_DIM, env_seeds, validate_actions
 from mcec.sim.core import EPISODE_METRICS, BatchedCore
 
-__all__ = ["BSSNTorchRLEnv", "VecTorchRLEnv", "make_torchrl_env"]
+__all__ = ["BSSNTorchRLEnv", "VecTorchRLEnv", "delivery_credit", "make_torchrl_env"]
 
 
 class BSSNTorchRLEnv(EnvBase):
@@ -53,16 +55,23 @@ class BSSNTorchRLEnv(EnvBase):
         cfg: the environment config.
         num_envs: B.
         device: where the output tensors live (the simulator itself runs on the CPU).
-        actions: ``"velocity"`` (eq. 12, the paper's) or ``"target"`` (:mod:`mcec.envs.target`).
+        actions: ``"velocity"`` (eq. 12, the paper's), ``"target"`` (:mod:`mcec.envs.target`)
+            or ``"job"`` (target actions held until the job is done, the same module).
+        delivery_weight: w of a training reward added to eq. 14's, per UAV:
+            :func:`delivery_credit` (beyond the paper; 0 leaves eq. 14 alone). The
+            ``"episode"`` metrics, the reward reported, are eq. 14's either way.
     """
 
     episode_keys = EPISODE_METRICS
     """The columns of ``"episode"``."""
 
     def __init__(self, cfg: EnvConfig, num_envs: int, device: str | torch.device = "cpu",
-                 actions: str = "velocity") -> None:
-        if actions not in ("velocity", "target"):
-            raise ValueError(f"actions must be 'velocity' or 'target', got {actions!r}")
+                 actions: str = "velocity", delivery_weight: float = 0.0) -> None:
+        if not delivery_weight >= 0:
+            raise ValueError(f"delivery_weight must be >= 0, got {delivery_weight!r}")
+        self.delivery_weight = float(delivery_weight)
+        if actions not in ("velocity", "target", "job"):
+            raise ValueError(f"actions must be 'velocity', 'target' or 'job', got {actions!r}")
         if isinstance(num_envs, bool) or not isinstance(num_envs, (int, np.integer)) \
                 or num_envs < 1:
             raise ValueError(f"num_envs must be a positive int, got {num_envs!r}")
@@ -75,6 +84,7 @@ class BSSNTorchRLEnv(EnvBase):
         self.episode_steps = cfg.scenario.episode_steps
         self.actions = actions
         self.num_choices = target.num_choices(cfg)
+        self.book = target.JobBook(cfg, self.num_envs) if actions == "job" else None
         self._seeded = False
         self._make_specs()
 
@@ -90,7 +100,7 @@ class BSSNTorchRLEnv(EnvBase):
 
         seen = {"observation": box((*agents, self.obs_dim))}
         act: Any = box((*agents, ACTION_DIM))
-        if self.actions == "target":
+        if self.actions != "velocity":
             k = self.num_choices
             seen["action_mask"] = Bounded(False, True, shape=(*agents, k), dtype=torch.bool,
                                           device=dev)
@@ -123,23 +133,32 @@ class BSSNTorchRLEnv(EnvBase):
         if not self._seeded:  # fresh entropy, as the vec env's reset(seed=None)
             self._set_seed(None)
         self.core.reset(mask)
+        if self.book is not None:
+            self.book.reset(mask)
         return self._output(self.core.observations(), np.zeros(self.num_envs, bool),
                             np.zeros(self.num_envs, bool), None)
 
     def _step(self, tensordict: TensorDictBase) -> TensorDictBase:
         action = tensordict.get(("agents", "action")).detach().cpu().numpy()
-        if self.actions == "target":
+        if self.actions != "velocity":
             choice = target.validate_choices(action, self.num_envs, self.num_agents,
                                              self.num_choices)
+            if self.book is not None:
+                choice = self.book.assign(choice)
             actions = target.commands(self.core.controller_state(), self.cfg, choice)
         else:
             actions = validate_actions(action, self.num_envs, self.num_agents)
+        before = self.core.state.energy.copy() if self.delivery_weight else None
         res = self.core.step(actions)
         done = res.terminated | res.truncated
         summary = self.core.episode_summary(res.metrics) if done.any() else None
         out = self._output(res.obs, res.terminated, res.truncated, summary, done)
+        r = res.rewards
+        if before is not None:
+            r = r + self.delivery_weight * delivery_credit(
+                before, res.targets, res.metrics["energy_delivered_j"], self.cfg)
         out.set(("agents", "reward"), torch.as_tensor(
-            res.rewards[..., None], dtype=torch.float32, device=self.device))
+            r[..., None], dtype=torch.float32, device=self.device))
         return out
 
     def _output(self, obs: np.ndarray, terminated: np.ndarray, truncated: np.ndarray,
@@ -152,9 +171,14 @@ class BSSNTorchRLEnv(EnvBase):
         if summary is not None:
             episode[done] = np.stack([summary[k] for k in EPISODE_METRICS], axis=1)[done]
         seen = {"observation": torch.as_tensor(obs, device=dev)}
-        if self.actions == "target":
-            seen["action_mask"] = torch.as_tensor(
-                target.action_mask(self.core.controller_state(), self.cfg), device=dev)
+        if self.actions != "velocity":
+            state = self.core.controller_state()
+            if self.book is None:
+                mask = target.action_mask(state, self.cfg)
+            else:
+                self.book.release(state)
+                mask = self.book.mask(state)
+            seen["action_mask"] = torch.as_tensor(mask, device=dev)
         return TensorDict({
             "agents": TensorDict(seen, batch_size=(b, self.num_agents), device=dev),
             "state": torch.as_tensor(self.core.global_state(), device=dev),
@@ -163,6 +187,29 @@ class BSSNTorchRLEnv(EnvBase):
             "terminated": torch.as_tensor(terminated, device=dev).reshape(b, 1),
             "truncated": torch.as_tensor(truncated, device=dev).reshape(b, 1),
         }, batch_size=(b,), device=dev)
+
+
+def delivery_credit(before_j: np.ndarray, targets: np.ndarray, delivered_j: np.ndarray,
+                    cfg: EnvConfig) -> np.ndarray:
+    """(B, M) each UAV's share of the energy stored in the nodes in a slot, priced by need:
+    ``delivered / E_cap / c x 2 (1 - E_k / E_cap)`` for a UAV charging node k, with c the UAVs
+    charging in that env in the slot and E_k node k's energy before the slot; 0 for the others.
+
+    Eq. 14 pays a charge only through the team's mean level, 1/N of it per node, which every
+    other event of the slot (a death is -lambda) drowns; this pays the UAV that charged, more for
+    a node nearer empty (the deadline).
+
+    Args:
+        before_j: (B, N) node energies before the slot, J.
+        targets: (B, M) the node each UAV charged in the slot, -1 for none.
+        delivered_j: (B,) energy stored in the nodes in the slot, J.
+    """
+    charging = targets >= 0
+    count = np.maximum(charging.sum(axis=1, keepdims=True), 1)
+    rows = np.arange(targets.shape[0])[:, None]
+    level = before_j[rows, np.maximum(targets, 0)] / cfg.nodes.capacitor_j
+    share = delivered_j[:, None] / cfg.nodes.capacitor_j / count
+    return np.where(charging, share * 2.0 * (1.0 - np.clip(level, 0.0, 1.0)), 0.0)
 
 
 def make_torchrl_env(

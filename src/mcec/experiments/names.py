@@ -94,6 +94,8 @@ def departures(train: Mapping[str, Any], train_env: Mapping[str, Any] | None = N
         tags.append("deadzone")
     if float(t.get("node_shaping", 0.0)) > 0:
         tags.append("shaping")
+    if float(t.get("ppo.delivery_reward", 0.0)) > 0:
+        tags.append("delivery reward")
     if t.get("critic_input", d.get("critic_input")) != d.get("critic_input") \
             and train.get("algo") != "iddpg":
         tags.append(f"{t['critic_input']} critic")
