@@ -178,7 +178,9 @@ def test_job_actions_with_the_node_scorer(tmp_path: Path) -> None:
     from mcec.experiments.names import departures
 
     cfg = ppo_cfg(action_mode="job", features={"kind": "set"})
+    cfg = cfg.model_copy(update={"ppo": cfg.ppo.model_copy(update={"job_level": 0.8})})
     tr = PPOTrainer(cfg, bssn_factory(ENV), tmp_path / "j", ENV)
+    assert tr.env.book is not None and tr.env.book.level == 0.8
     assert isinstance(tr.net, NodeScorer)
     obs = torch.randn(5, ENV.scenario.num_uavs, tr.spec.obs_dim)
     assert tr.net(obs).shape == (5, ENV.scenario.num_uavs, num_choices(ENV))
@@ -189,7 +191,7 @@ def test_job_actions_with_the_node_scorer(tmp_path: Path) -> None:
     assert out["charging_slot_fraction"] > 0
     assert tr.spaces["actions"] == "job"
     pol = load_policy(tmp_path / "j", ENV)
-    assert isinstance(pol, TargetPolicy) and pol.jobs
+    assert isinstance(pol, TargetPolicy) and pol.jobs and pol.job_level == 0.8
     env = TargetVecEnv(ENV, 3)
     obs_np, _ = env.reset(seed=9)
     np.testing.assert_array_equal(pol.act(obs_np, env), tr.policy().act(obs_np, env))

@@ -53,6 +53,17 @@ def test_a_node_job_ends_when_the_node_is_full_or_dead() -> None:
     np.testing.assert_array_equal(book.job[0], [-1, 6, -1])
 
 
+def test_a_lower_level_ends_a_node_job_earlier() -> None:
+    env, _ = fresh()
+    s = env.core.controller_state()
+    energy = s.energy.copy()
+    energy[0, [5, 6]] = [0.8, 0.79] * np.array(PAPER.nodes.capacitor_j)
+    book = JobBook(PAPER, 1, level=0.8)
+    book.assign(np.array([[5, 6, STAY]]))
+    book.release(dataclasses.replace(s, energy=energy))
+    np.testing.assert_array_equal(book.job[0], [-1, 6, -1])
+
+
 def test_a_depot_job_ends_with_a_full_battery_and_any_job_after_max_slots() -> None:
     n = DEPOT.scenario.num_nodes
     book = JobBook(DEPOT, 1)

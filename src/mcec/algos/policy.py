@@ -83,9 +83,10 @@ class TargetPolicy(LearnedPolicy):
 
     def __init__(self, actor: torch.nn.Module, name: str, obs_dim: int, num_agents: int,
                  env_config: EnvConfig | None = None, device: str | torch.device = "cpu",
-                 jobs: bool = False, sample_seed: int | None = None) -> None:
+                 jobs: bool = False, sample_seed: int | None = None,
+                 job_level: float = 1.0) -> None:
         super().__init__(actor, name, obs_dim, num_agents, env_config, device)
-        self.jobs = jobs
+        self.jobs, self.job_level = jobs, job_level
         self.book: Any = None
         self.sample_seed = sample_seed
         self.gen = None if sample_seed is None else torch.Generator().manual_seed(sample_seed)
@@ -112,7 +113,7 @@ class TargetPolicy(LearnedPolicy):
         state = env.core.controller_state()
         if self.jobs:
             if self.book is None or self.book.job.shape[0] != obs.shape[0]:
-                self.book = target.JobBook(self.env_config, obs.shape[0])
+                self.book = target.JobBook(self.env_config, obs.shape[0], level=self.job_level)
             self.book.release(state)
             allowed = self.book.mask(state)
         else:
@@ -248,7 +249,8 @@ def load_policy(path: str | Path, env_cfg: EnvConfig | None = None) -> LearnedPo
         assert isinstance(net, torch.nn.Module)
         return TargetPolicy(net, name, obs_dim, agents, env_cfg or trained_on,
                             jobs=cfg.action_mode == "job",
-                            sample_seed=cfg.seed if cfg.ppo.eval_choice == "sample" else None)
+                            sample_seed=cfg.seed if cfg.ppo.eval_choice == "sample" else None,
+                            job_level=cfg.ppo.job_level)
     return LearnedPolicy(actor, name, obs_dim, agents, env_cfg or trained_on,
                          hover=cfg.hover_deadzone)
 

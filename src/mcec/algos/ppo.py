@@ -88,7 +88,8 @@ class PPOTrainer:
                              "depots)")
         self.env: BSSNTorchRLEnv | VecTorchRLEnv = (
             BSSNTorchRLEnv(env_cfg, cfg.num_envs, actions=cfg.action_mode,
-                           delivery_weight=cfg.ppo.delivery_reward)
+                           delivery_weight=cfg.ppo.delivery_reward,
+                           job_level=cfg.ppo.job_level)
             if env_cfg is not None else VecTorchRLEnv(make_env(cfg.num_envs)))
         if self.target:
             k = int(self.env.num_choices)
@@ -247,7 +248,7 @@ class PPOTrainer:
                                 self.spec.num_agents, self.env_cfg, self.cfg.device,
                                 jobs=self.cfg.action_mode == "job",
                                 sample_seed=(self.cfg.seed if self.cfg.ppo.eval_choice == "sample"
-                                             else None))
+                                             else None), job_level=self.cfg.ppo.job_level)
         actor = DeterministicActor(self.net, torch.full((self.spec.act_dim,), self.low),
                                    torch.full((self.spec.act_dim,), self.high))
         return LearnedPolicy(actor, f"{self.cfg.algo}@{self.episodes}", self.spec.obs_dim,

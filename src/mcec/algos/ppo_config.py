@@ -54,6 +54,11 @@ class PPOConfig(BaseModel):
         "node's level), mcec.envs.torchrl.delivery_credit (beyond the paper, named 'delivery "
         "reward'; BSSN only). Eq. 14 is still the reward logged and reported."
     )
+    job_level: float = Field(
+        1.0, gt=0, le=1, description="action_mode job: a node job ends when the node holds this "
+        "fraction of E_cap (mcec.envs.target.JobBook), as a heuristic's target_level releases "
+        "its node; tuned like it (docs/baselines.md)."
+    )
     eval_choice: Literal["mode", "sample"] = Field(
         "mode", description="Target and job actions: how the evaluated policy chooses. mode: the "
         "most probable available choice; sample: a draw from the policy, from a generator "

@@ -25,7 +25,8 @@ literature), and the env holds it:
 
 - node k: fly there and hover (charging it) until the node, as the controller's state shows it,
   holds ``level * E_cap`` or has died, the release rule of the target heuristics
-  (:class:`mcec.policies.heuristics.common.HeuristicConfig`, ``target_level`` 1.0);
+  (:class:`mcec.policies.heuristics.common.HeuristicConfig`, ``target_level``; the level is 1.0
+  unless set, ``TrainConfig.ppo.job_level`` for a trainer);
 - depot d: fly there and dock until the battery holds ``level * battery_j``;
 - stay: hover for one slot.
 
@@ -208,11 +209,12 @@ class TargetVecEnv(BSSNVecEnv):
     is done; a busy UAV's mask allows only its job, and what it is given meanwhile is ignored.
     """
 
-    def __init__(self, cfg: EnvConfig, num_envs: int, jobs: bool = False) -> None:
+    def __init__(self, cfg: EnvConfig, num_envs: int, jobs: bool = False,
+                 job_level: float = JOB_LEVEL) -> None:
         super().__init__(cfg, num_envs)
         self.num_choices = num_choices(cfg)
         self.single_action_space = spaces.Discrete(self.num_choices)  # type: ignore[assignment]
-        self.book = JobBook(cfg, num_envs) if jobs else None
+        self.book = JobBook(cfg, num_envs, level=job_level) if jobs else None
 
     def _mask(self) -> NDArray[np.bool_]:
         state = self.core.controller_state()

@@ -60,13 +60,15 @@ class BSSNTorchRLEnv(EnvBase):
         delivery_weight: w of a training reward added to eq. 14's, per UAV:
             :func:`delivery_credit` (beyond the paper; 0 leaves eq. 14 alone). The
             ``"episode"`` metrics, the reward reported, are eq. 14's either way.
+        job_level: ``actions="job"``: the fraction of E_cap at which a node job ends.
     """
 
     episode_keys = EPISODE_METRICS
     """The columns of ``"episode"``."""
 
     def __init__(self, cfg: EnvConfig, num_envs: int, device: str | torch.device = "cpu",
-                 actions: str = "velocity", delivery_weight: float = 0.0) -> None:
+                 actions: str = "velocity", delivery_weight: float = 0.0,
+                 job_level: float = 1.0) -> None:
         if not delivery_weight >= 0:
             raise ValueError(f"delivery_weight must be >= 0, got {delivery_weight!r}")
         self.delivery_weight = float(delivery_weight)
@@ -84,7 +86,8 @@ class BSSNTorchRLEnv(EnvBase):
         self.episode_steps = cfg.scenario.episode_steps
         self.actions = actions
         self.num_choices = target.num_choices(cfg)
-        self.book = target.JobBook(cfg, self.num_envs) if actions == "job" else None
+        self.book = (target.JobBook(cfg, self.num_envs, level=job_level) if actions == "job"
+                     else None)
         self._seeded = False
         self._make_specs()
 

@@ -184,7 +184,7 @@ IDENTITY_NEUTRAL: tuple[tuple[tuple[str, ...], Any], ...] = (
     (("train", "ppo"), {"lr": 5e-4, "clip_epsilon": 0.2, "gae_lambda": 0.95, "epochs": 10,
                         "minibatches": 4, "entropy_coef": 0.01, "critic_coef": 1.0,
                         "init_log_std": 0.0, "delivery_reward": 0.0,
-                        "eval_choice": "mode"}),
+                        "eval_choice": "mode", "job_level": 1.0}),
     (("eval", "layouts"), 0),
     (("pretrained",), None),
 )
@@ -193,8 +193,8 @@ reproduces the runs made before the field. While a field has that value it is le
 run identity, so adding it keeps the earlier folders valid; any other value is a new run.
 List a field here only once a run with it at that value has been checked bit for bit against
 the code before it (weights, optimizer, buffer and RNG states of a 3-episode set-network
-training, docs/reproduce.md). ``train.ppo`` (``delivery_reward`` and ``eval_choice`` added
-later that day) and ``train.action_mode`` (2026-12-22) are read by mappo and ippo only: the
+training, docs/reproduce.md). ``train.ppo`` (``delivery_reward``, ``eval_choice`` and ``job_level``
+added later that day) and ``train.action_mode`` (2026-12-22) are read by mappo and ippo only: the
 off-policy trainer never reads them."""
 
 
