@@ -1,6 +1,7 @@
 """MATD3's update equal to one written out per agent (issue 27's independent reference): twin
 critics whose target takes the minimum of the two target heads, the actor on the first head,
-actor and target updates only every ``policy_delay`` critic updates. Target smoothing is off
+actor and target updates only every ``policy_delay`` critic updates; with ``bc_alpha``, TD3+BC's
+actor loss (Fujimoto & Gu 2021) written out per agent. Target smoothing is off
 (its noise comes from the learner's generator; tests/algos/test_algo_learner.py checks it stays
 inside the action bounds)."""
 
@@ -57,7 +58,12 @@ class LoopMATD3:
             return
         for j in range(m):
             mixed = [self.actors[j](obs[j]) if k == j else acts[k] for k in range(m)]
-            a_loss = -self.critics[0][j](torch.cat([joint_o, *mixed], 1)).mean()
+            q = self.critics[0][j](torch.cat([joint_o, *mixed], 1)).squeeze(1)
+            if c.bc_alpha is None:
+                a_loss = -q.mean()
+            else:  # TD3+BC: lambda Q - ||mu - a||^2, lambda = alpha / mean |Q| held fixed
+                lam = c.bc_alpha / q.abs().mean().detach()
+                a_loss = -(lam * q.mean() - (mixed[j] - acts[j]).pow(2).sum(1).mean())
             self.a_opt[j].zero_grad()
             a_loss.backward()
             nn.utils.clip_grad_norm_(self.actors[j].parameters(), c.grad_clip_norm)
@@ -103,3 +109,25 @@ def test_matd3_update_equals_twin_critics_written_out() -> None:
     for stacked, g, seq in _pairs(ours, loop):
         for a, b in zip(params_of(stacked, g), seq_params(seq), strict=True):
             torch.testing.assert_close(a, b, rtol=1e-5, atol=1e-6)
+
+
+def test_td3_bc_update_equals_the_loss_written_out() -> None:
+    c = cfg(algo="matd3", action_reg=0.0, grad_clip_norm=0.5, target_noise=0.0, bc_alpha=2.5)
+    ours, loop = learner(c), LoopMATD3(c)
+    plain = LoopMATD3(cfg(algo="matd3", action_reg=0.0, grad_clip_norm=0.5, target_noise=0.0))
+    for stacked, g, seq in _pairs(ours, loop):
+        copy_into(stacked, g, seq)
+    for stacked, g, seq in _pairs(ours, plain):
+        copy_into(stacked, g, seq)
+    gen = torch.Generator().manual_seed(11)
+    for _ in range(4):
+        batch = random_batch(SPEC, 64, gen)
+        ours.update(batch)
+        loop.update(batch)
+        plain.update(batch)
+    for stacked, g, seq in _pairs(ours, loop):
+        for a, b in zip(params_of(stacked, g), seq_params(seq), strict=True):
+            torch.testing.assert_close(a, b, rtol=1e-5, atol=1e-6)
+    moved = [not torch.allclose(a, b) for a, b in zip(seq_params(loop.actors[0]),
+                                                      seq_params(plain.actors[0]), strict=True)]
+    assert any(moved)  # the BC term changes the actor's update

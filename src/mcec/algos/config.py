@@ -1,5 +1,6 @@
 """The trainer's configuration: one frozen, validated model per axis (algorithm, networks, noise,
-run), with the paper's Table 1 as defaults where the paper gives a value.
+run), with the paper's Table 1 as defaults where the paper gives a value. The network, noise and
+feature models live in :mod:`mcec.algos.model_config` and are re-exported here.
 
 Values the paper leaves open are choices explained in each field's description and in
 ``docs/training.md``. Variants are parameters: ``algo="iddpg"`` is the MADDPG trainer with local
@@ -10,177 +11,23 @@ TorchRL's parts, with their own settings in ``ppo``.
 
 from __future__ import annotations
 
-from typing import Annotated, Any, Literal
+from typing import Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, Strict, field_validator, model_validator
+from pydantic import Field, field_validator, model_validator
 
+from mcec.algos.model_config import (  # re-exported: TrainConfig's parts
+    FeatureConfig,
+    NetworkConfig,
+    NoiseConfig,
+    _Frozen,
+)
 from mcec.algos.ppo_config import PPO_ALGOS, PPOConfig
+
+__all__ = ["OFF_POLICY_OPTIONS", "Algo", "CriticInput", "FeatureConfig", "NetworkConfig",
+           "NoiseConfig", "TrainConfig"]
 
 Algo = Literal["maddpg", "iddpg", "matd3", "mappo", "ippo"]
 CriticInput = Literal["joint-obs", "state"]
-
-
-class _Frozen(BaseModel):
-    # strict, as the env config: "8" or true for an int is an error, not a silent coercion
-    model_config = ConfigDict(
-        frozen=True, extra="forbid", allow_inf_nan=False, validate_default=True, strict=True
-    )
-
-
-Layers = Annotated[tuple[int, ...], Strict(False)]
-"""Layer widths: YAML and JSON give lists, so the tuple is built from one."""
-
-
-DEFAULT_PRIOR_WEIGHTS = {"dist": -1.0, "energy": -1.0, "team_closer": -1.0}
-"""network.pointer_prior_weights by default: a soft nearest-neediest rule."""
-
-
-class NetworkConfig(_Frozen):
-    """Actor and critic MLPs (not in the paper; see docs/training.md 'Networks')."""
-
-    actor_hidden: Layers = Field(
-        (64, 64), description="Hidden widths of each actor mu_j. Two layers of 64 as in the "
-        "original MADDPG (Lowe et al. 2017): on 2 CPU cores a 64-wide update is ~3x cheaper than "
-        "a 256-wide one, which buys 3x more updates in the same wall time."
-    )
-    critic_hidden: Layers = Field(
-        (64, 64), description="Hidden widths of each critic Q_j (same reasoning)."
-    )
-    activation: Literal["relu", "tanh", "elu", "leaky_relu"] = Field(
-        "relu", description="Hidden activation; the actor's output is tanh (eq. 12's [-1, 1])."
-    )
-    share_parameters: bool = Field(
-        False, description="One actor and one critic for all UAVs, with a one-hot agent id "
-        "appended to their inputs (the paper has one network per UAV: False)."
-    )
-    set_actor: Literal["shared", "per_uav"] = Field(
-        "shared", description="features.kind: set only. shared: one set actor for all UAVs, so "
-        "a policy fits every N and M; UAVs on one spot with the same observation act alike, "
-        "and without teammates in view (the paper's o_j) they fly as one stack. per_uav: one "
-        "set actor per UAV (stacked weights, "
-        "initialised apart, the same pointer prior), as the paper's one network per UAV: any "
-        "N, this M only."
-    )
-    final_layer_init: float = Field(
-        3e-3, gt=0, description="Output layers start uniform in +-this (DDPG, Lillicrap et al.)."
-    )
-    actor_head: Literal["mlp", "pointer"] = Field(
-        "mlp", description="mlp: the action is tanh of the actor MLP's output (eq. 12). pointer "
-        "(needs features.kind: egocentric or set): the horizontal velocity is sum_i "
-        "softmax(logits / pointer_temperature)_i reach_i over the listed nodes' reach commands "
-        "(every node with set), z a tanh unit; a one-hot softmax flies to node i and stops on "
-        "it (mcec.algos.networks.Actor, mcec.algos.set_networks.SetActor)."
-    )
-    pointer_temperature: float = Field(
-        1.0, gt=0, description="Softmax temperature of the pointer head's logits."
-    )
-    pointer_mode: Literal["soft", "straight_through"] = Field(
-        "soft", description="soft: the velocity is the softmax mixture of reach commands. "
-        "straight_through: the executed velocity is the reach command of the argmax node, so "
-        "the UAV stops exactly on it, and the actor's gradient is the softmax's (the "
-        "straight-through estimator, as MADDPG's Gumbel-softmax for discrete actions). A soft "
-        "mixture hovers only when one node has ~90 % of the weight (the hover dead-zone 0.1)."
-    )
-    pointer_prior: float = Field(
-        1.0, ge=0, description="features.kind: set with the pointer head: the learned linear "
-        "term of each node's logit starts at this times pointer_prior_weights; by default -this "
-        "on its distance / L, its energy / E_cap and 'a teammate is nearer' "
-        "(mcec.algos.set_networks.SetActor), a soft nearest-neediest rule; 0 starts from a "
-        "uniform softmax, which flies every UAV to the nodes' centroid. "
-        "The straight-through argmax does not depend on the scale, the gradient does: at 10 "
-        "the softmax saturates and the actor barely learns (docs/training.md)."
-    )
-    pointer_prior_weights: dict[str, float] = Field(
-        default_factory=lambda: dict(DEFAULT_PRIOR_WEIGHTS), description="The shape of that "
-        "linear term: its starting weight on each named node feature "
-        "(mcec.algos.features.SET_NODE_FEATURES), times pointer_prior; unnamed features start "
-        "at 0. The default is the soft nearest-neediest rule; configs/train/maddpg-set-charge.yaml "
-        "adds 'charging' (stay on the node being charged until it is full) and weighs energy "
-        "8x distance."
-    )
-    set_embed: Layers = Field(
-        (32,), min_length=1, description="features.kind: set only: widths of the shared "
-        "per-node and per-teammate encoders (mcec.algos.set_networks). One layer of 32: a node "
-        "token has 11 features, and every update encodes M x batch x N tokens (30,720 for the "
-        "paper preset), so the encoder's width sets the update's cost."
-    )
-    critic_readout: Literal["pool", "target"] = Field(
-        "pool", description="Set critics: what the value reads of the nodes. pool: the mean and "
-        "maximum of the node embeddings, the same for every action. target: also the "
-        "embedding of the node the action flies to, sum_i softmax_i(-||a_xy - c_i||^2 / s^2) "
-        "e_i over the nodes' commands c_i (s = critic_readout_scale): with pooling alone the "
-        "critic cannot tell which node a command goes to, and so not what that node needs."
-    )
-    critic_readout_scale: float = Field(
-        0.05, gt=0, description="s of critic_readout: target, in action units. Commands toward "
-        "two far nodes 10 degrees apart differ by 0.17; exploration noise is 0.05-0.1."
-    )
-
-    @model_validator(mode="after")
-    def _widths(self) -> NetworkConfig:
-        for name in ("actor_hidden", "critic_hidden", "set_embed"):
-            if any(w <= 0 for w in getattr(self, name)):
-                raise ValueError(f"{name}: every width must be positive")
-        if not self.critic_hidden:
-            # The critic's action branch joins at its first hidden layer: without one it would
-            # ignore the actions (and the actor would get no gradient).
-            raise ValueError("critic_hidden: needs at least one hidden layer")
-        from mcec.algos.features import SET_NODE_FEATURES
-
-        unknown = sorted(set(self.pointer_prior_weights) - set(SET_NODE_FEATURES))
-        if unknown:
-            raise ValueError(f"pointer_prior_weights: unknown node feature(s) {unknown}; "
-                             f"known: {', '.join(SET_NODE_FEATURES)}")
-        return self
-
-
-class NoiseConfig(_Frozen):
-    """Exploration noise xi of eq. (16), annealed linearly over env steps."""
-
-    kind: Literal["gaussian", "ou"] = Field(
-        "gaussian", description="Gaussian (TD3's choice) or Ornstein-Uhlenbeck (DDPG's)."
-    )
-    sigma_start: float = Field(0.3, ge=0, le=10, description="Noise scale at the first step "
-                               "(actions lie in [-1, 1]).")
-    sigma_end: float = Field(0.05, ge=0, le=10, description="Noise scale after the annealing.")
-    anneal_fraction: float = Field(
-        0.5, gt=0, le=1, description="Fraction of the training budget over which sigma anneals."
-    )
-    ou_theta: float = Field(0.15, ge=0, description="OU mean reversion per step.")
-
-
-class FeatureConfig(_Frozen):
-    """What the actors (and critics) read: the raw observation, or egocentric sorted node
-    features computed from it (:class:`mcec.algos.features.NodeFeatures`; BSSN envs only)."""
-
-    kind: Literal["raw", "egocentric", "set"] = Field(
-        "raw", description="raw: the observation as the env gives it (eq. 11). egocentric: the "
-        "k nearest and k neediest nodes, sorted, each as (reach command, offset, distance, "
-        "energy, age), so that 'fly to the neediest nearby node and stop' is a simple function "
-        "of the input; the buffer still stores raw observations. set: every node and teammate "
-        "as a token of a shared encoder with mean and max pooling (mcec.algos.set_networks); "
-        "no weight depends on N or M and all UAVs share the networks, so a policy trained on "
-        "one network size runs on others (docs/beyond.md); k_nearest and k_neediest unused."
-    )
-    energy_estimate: bool = Field(
-        False, description="egocentric and set: a node's energy feature is its reading less "
-        "the middle of the consumption range for every slot since the reading, at least 0: "
-        "the estimate the heuristics use under information.model local (docs/model.md). "
-        "False: the reading as observed. With observation.global_nodes every age is 0 and "
-        "both are the same; a node never sensed reads 0 either way."
-    )
-    k_nearest: int = Field(4, ge=0, description="Nearest nodes listed, nearest first.")
-    k_neediest: int = Field(4, ge=0, description="Lowest-energy live nodes listed, lowest first.")
-    critic: bool = Field(
-        True, description="Centralized (joint-obs) and local critics read each agent's features "
-        "instead of its raw observation; critic_input=state critics read the state either way."
-    )
-    critic_view: Literal["same", "egocentric"] = Field(
-        "same", description="kind: set only: same gives the critics the set view (set "
-        "critics); egocentric gives them the k_nearest + k_neediest listed nodes (fixed-length "
-        "critics, whose first layer sees each listed node's reach command next to the action). "
-        "Only the actor has to run on other N and M; the critics are needed in training only."
-    )
 
 
 class TrainConfig(_Frozen):

@@ -26,8 +26,8 @@ from collections.abc import Mapping, Sequence
 import torch
 from torch import Tensor, nn
 
-from mcec.algos.config import DEFAULT_PRIOR_WEIGHTS
 from mcec.algos.features import SET_NODE_FEATURES, TEAM_FEATURES, NodeFeatures, preimage_rows
+from mcec.algos.model_config import DEFAULT_PRIOR_WEIGHTS
 from mcec.algos.networks import _ACTIVATIONS, StackedLinear, StackedMLP, pointer_weights
 from mcec.sim.observation import HEAD_DEPOT
 
