@@ -245,3 +245,42 @@ def test_resuming_from_an_older_checkpoint_sets_the_newer_ones_aside(trained: Tr
     assert again.episodes == 2
     assert list_checkpoints(folder)[-1] == older
     assert (folder / f"abandoned-{newest.name}").is_file() and not newest.exists()
+
+
+def test_a_large_checkpoint_is_archived_as_its_policy_alone(tmp_path: Path) -> None:
+    """Over the size limit without its buffer, the checkpoint keeps the actor's weights only:
+    it still evaluates, and a resume from it is refused with a one-line error."""
+    import numpy as np
+    import pytest
+    from algos_helpers import TINY_ENV, tiny_cfg
+
+    from mcec.algos import load_policy
+    from mcec.algos.checkpoint import CheckpointError, load_checkpoint
+    from mcec.algos.ppo import PPOTrainer
+    from mcec.algos.resume import bssn_factory
+    from mcec.config import load_env_config
+    from mcec.envs.vector import BSSNVecEnv
+    from mcec.experiments.archive import _without_buffer
+
+    env = load_env_config("paper", TINY_ENV)
+    cfg = tiny_cfg(algo="mappo", episodes=2, num_envs=2, eval_interval=2, eval_episodes=1,
+                   checkpoint_interval=2)
+    PPOTrainer(cfg, bssn_factory(env), tmp_path / "run", env).train()
+    src = sorted((tmp_path / "run" / "checkpoints").glob("ckpt-*.pt"))[-1]
+    whole = tmp_path / "whole.pt"
+    assert _without_buffer(src, whole, 10**9)
+    target = tmp_path / "a" / "checkpoints" / src.name
+    assert _without_buffer(src, target, whole.stat().st_size - 1)  # too big whole: policy only
+    payload = load_checkpoint(target)
+    assert payload["policy_only"] and set(payload["learner"]) == {"actor"}
+    assert target.stat().st_size < whole.stat().st_size
+    pol, ref = load_policy(target, env), load_policy(src, env)
+    vec = BSSNVecEnv(env, 2)
+    obs, _ = vec.reset(seed=3)
+    np.testing.assert_array_equal(pol.act(obs, vec), ref.act(obs, vec))
+    from mcec.algos import resume_trainer
+
+    with pytest.raises(CheckpointError, match="archived policy"):
+        resume_trainer(target)
+    assert not _without_buffer(src, tmp_path / "b" / src.name, 100)  # not even the actor fits
+    assert not (tmp_path / "b" / src.name).exists()

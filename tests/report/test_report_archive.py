@@ -64,3 +64,4 @@ def test_committed_results_rebuild_their_tables(tmp_path: Path) -> None:
                 continue
             pd.testing.assert_frame_equal(pd.read_csv(out / table.name), pd.read_csv(table),
                                           check_exact=False, rtol=1e-12)
+

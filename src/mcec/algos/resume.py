@@ -49,6 +49,9 @@ def locate(path: Path) -> tuple[Path, Path | None, dict[str, Any] | None]:
         ckpt = resolve_checkpoint(path)
         payload = load_checkpoint(ckpt, complete=True)
     run_dir = path if path.is_dir() else ckpt.parent.parent
+    if payload.get("policy_only"):
+        raise CheckpointError(f"{ckpt}: an archived policy (the actor's weights only, "
+                              "mcec archive): it evaluates with --policy, it does not resume")
     check_same_run(run_dir, ckpt, payload)
     return run_dir, ckpt, payload
 

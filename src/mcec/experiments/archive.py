@@ -6,7 +6,8 @@ Kept: the manifests (``sweeps/``), the results index, and per run ``run.yaml``, 
 series gzipped, for the runs of a sweep without a grid: a grid's report draws none),
 ``trajectory.npz``, and of ``train/`` the configuration, the training and validation curves
 (metrics.csv gzipped) and the summary, with the validation-selected (else the newest) checkpoint
-when it is below ``max_weights_bytes`` once its replay buffer is dropped. Never replay buffers,
+when it is below ``max_weights_bytes`` once its replay buffer is dropped, or else once all but
+the actor's weights are. Never replay buffers,
 TensorBoard files or older checkpoints.
 """
 
@@ -103,13 +104,19 @@ def _gzip(src: Path, target: Path) -> Path:
 
 def _without_buffer(src: Path, target: Path, max_bytes: int) -> bool:
     """Write ``src`` to ``target`` without its replay buffer (the policy's networks, optimizer
-    and counters stay, so ``mcec evaluate --policy`` loads it); False, writing nothing, when that
-    is larger than ``max_bytes``."""
+    and counters stay, so ``mcec evaluate --policy`` loads it). When that is larger than
+    ``max_bytes``, the policy alone: the learner's state cut to the actor's weights (critics and
+    optimizer moments dropped; it still loads as a policy, it no longer resumes). False, writing
+    nothing, when even that is larger."""
     from mcec.algos.checkpoint import load_checkpoint, save_checkpoint
 
     payload = load_checkpoint(src)
     payload["buffer"] = None
     save_checkpoint(target, payload)
+    if target.stat().st_size > max_bytes:
+        payload["learner"] = {"actor": payload["learner"]["actor"]}
+        payload["policy_only"] = True
+        save_checkpoint(target, payload)
     if target.stat().st_size > max_bytes:
         target.unlink()
         return False
