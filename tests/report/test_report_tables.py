@@ -29,3 +29,16 @@ def test_real_spread_is_printed() -> None:
     assert _cell(552.1, 2.0) == "552.1 ± 2"
     assert _cell(0.001, 2e-6) == "0.001 ± 2e-06"  # small, but not rounding of the mean
     assert _cell(5.0, math.nan) == "5"
+
+
+def test_a_label_that_differs_by_grid_point_names_no_points_parameters() -> None:
+    import pandas as pd
+
+    from mcec.report.data import labels_of
+
+    index = pd.DataFrame({
+        "method": ["two-layer-tuned", "two-layer-tuned", "mappo", "mappo"],
+        "label": ["Two-Layer tuned (target_level=0.55)", "Two-Layer tuned (target_level=0.6)",
+                  "MAPPO [job actions]", "MAPPO [job actions]"]})
+    assert labels_of(index) == {"two-layer-tuned": "Two-Layer tuned (parameters per grid point)",
+                                "mappo": "MAPPO [job actions]"}

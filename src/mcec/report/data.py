@@ -94,11 +94,18 @@ def train_dir(row: Any) -> Path:
 
 
 def labels_of(index: pd.DataFrame) -> dict[str, str]:
-    """Method -> label of its first run in the index (its runs differ only in seed)."""
+    """Method -> the label of its runs. Where they differ (a tuned heuristic of a grid sweep,
+    tuned per grid point), the part before the parameters with "(tuned per grid point)": one
+    point's parameters must not name the others' rows."""
     if "label" not in index:
         return {}
-    first = index.dropna(subset=["label"]).drop_duplicates("method")
-    return dict(zip(first["method"].astype(str), first["label"].astype(str), strict=True))
+    rows = index.dropna(subset=["label"])
+    out: dict[str, str] = {}
+    for method, group in rows.groupby(rows["method"].astype(str), sort=False):
+        names = list(dict.fromkeys(group["label"].astype(str)))
+        out[method] = (names[0] if len(names) == 1
+                       else f"{names[0].split(' (')[0]} (parameters per grid point)")
+    return out
 
 
 def yaml_load(path: Path) -> dict[str, Any]:
