@@ -33,7 +33,7 @@ def test_best_checkpoint_is_the_best_validation(tmp_path: Path, env_cfg: EnvConf
     def fake_eval(policy: Any, cfg: Any, seeds: Any) -> dict[str, float]:
         return {"survival_rate": next(scores), "avg_residual_energy_j": 1.0}
 
-    monkeypatch.setattr("mcec.algos.trainer.evaluate_bssn", fake_eval)
+    monkeypatch.setattr("mcec.algos.loop.evaluate_bssn", fake_eval)
     tr = Trainer(tiny_cfg(episodes=8, eval_interval=2, checkpoint_interval=2, keep_best=True,
                           keep_checkpoints=1), bssn_factory(env_cfg), tmp_path / "run", env_cfg)
     tr.train()

@@ -94,8 +94,8 @@ class TargetPolicy(LearnedPolicy):
     def reset(self, env: BSSNVecEnv | Any, mask: NDArray[np.bool_]) -> None:
         """Free every UAV of the envs that start a new episode; a batch that starts afresh
         re-seeds the sampling generator (``sample_seed``), so its draws repeat."""
-        if self.gen is not None and self.sample_seed is not None and np.all(mask):
-            self.gen.manual_seed(self.sample_seed)
+        if self.gen is not None and np.all(mask):
+            self.gen.manual_seed(self.sample_seed or 0)
         if self.book is not None and len(mask) == self.book.job.shape[0]:
             self.book.reset(mask)
         else:

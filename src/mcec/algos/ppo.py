@@ -34,17 +34,17 @@ from torchrl.modules import MaskedCategorical, MultiAgentMLP, ProbabilisticActor
 from torchrl.objectives.multiagent import IPPOLoss, MAPPOLoss
 
 from mcec.algos import resume
-from mcec.algos.checkpoint import BEST, CheckpointError, checkpoint_name, save_checkpoint
+from mcec.algos.checkpoint import CheckpointError, checkpoint_name, save_checkpoint
 from mcec.algos.config import TrainConfig
 from mcec.algos.guards import TrainingDiverged, check_device
 from mcec.algos.logger import RunLogger
-from mcec.algos.loop import run_rounds
+from mcec.algos.loop import record_evaluation, run_rounds, validate
 from mcec.algos.policy import LearnedPolicy, TargetPolicy
 from mcec.algos.ppo_networks import ACTIVATIONS, DeterministicActor, actor_net
 from mcec.algos.resume import EnvFactory
-from mcec.algos.rollout import evaluate_bssn, held_out_seeds, run_episodes, summarize
+from mcec.algos.rollout import held_out_seeds
 from mcec.algos.threads import configure_threads
-from mcec.algos.trainer import round_seed, selection_score
+from mcec.algos.trainer import round_seed
 from mcec.algos.vecenv import AgentSpec, fingerprint_mismatch, space_fingerprint
 from mcec.config import EnvConfig
 from mcec.envs.torchrl import BSSNTorchRLEnv, VecTorchRLEnv
@@ -256,21 +256,9 @@ class PPOTrainer:
 
     def evaluate(self) -> dict[str, float]:
         """The deterministic policy on the validation seeds; logged to eval.csv."""
-        seeds = held_out_seeds(self.cfg.eval_episodes)
-        if self.env_cfg is not None:
-            res = evaluate_bssn(self.policy(), self.env_cfg, seeds)
-        else:
-            res = summarize(run_episodes(self.make_env(len(seeds)), self.policy(), seeds))
-        row = {"episode": self.episodes, "env_steps": self.env_steps, **res}
-        self.logger.evaluation(row)
-        self.last_eval, self.last_eval_episode = row, self.episodes
-        if self.cfg.keep_best:
-            score = selection_score(row)
-            if self.best_score is None or score > self.best_score:
-                self.best_score, self.best_episode = score, self.episodes
-                save_checkpoint(self.run_dir / "checkpoints" / BEST, self.state_dict(),
-                                keep=None)
-        return row
+        res = validate(self.policy(), self.env_cfg, self.make_env,
+                       held_out_seeds(self.cfg.eval_episodes))
+        return record_evaluation(self, res, self.state_dict)
 
     # ------------------------------------------------------------------ state
     def state_dict(self) -> dict[str, Any]:

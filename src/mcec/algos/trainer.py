@@ -25,7 +25,7 @@ import yaml
 
 from mcec.algos import resume
 from mcec.algos.buffer import ReplayBuffer
-from mcec.algos.checkpoint import BEST, CheckpointError, checkpoint_name, save_checkpoint
+from mcec.algos.checkpoint import CheckpointError, checkpoint_name, save_checkpoint
 from mcec.algos.config import TrainConfig
 from mcec.algos.diagnostics import q_calibration
 from mcec.algos.features import make_features
@@ -37,12 +37,12 @@ from mcec.algos.guards import (
 )
 from mcec.algos.learner import Learner
 from mcec.algos.logger import RunLogger
-from mcec.algos.loop import run_rounds
+from mcec.algos.loop import record_evaluation, run_rounds, selection_score, validate
 from mcec.algos.noise import ExplorationNoise
 from mcec.algos.nstep import NStepAccumulator, Step, Transition
 from mcec.algos.policy import LearnedPolicy
 from mcec.algos.resume import EnvFactory, bssn_factory
-from mcec.algos.rollout import evaluate_bssn, held_out_seeds, run_episodes, summarize
+from mcec.algos.rollout import held_out_seeds
 from mcec.algos.threads import configure_threads
 from mcec.algos.vecenv import AgentSpec, fingerprint_mismatch, space_fingerprint
 from mcec.algos.wrappers import Guided, wrap_for_training
@@ -275,24 +275,12 @@ class Trainer:
         the critic's calibration on the first :data:`CALIBRATION_SEEDS` of them
         (:func:`mcec.algos.diagnostics.q_calibration`)."""
         seeds = self.eval_seeds()
-        if self.env_cfg is not None:
-            res = evaluate_bssn(self.policy(), self.env_cfg, seeds)
-        else:
-            res = summarize(run_episodes(self.make_env(len(seeds)), self.policy(), seeds))
+        res = validate(self.policy(), self.env_cfg, self.make_env, seeds)
         few = seeds[:CALIBRATION_SEEDS]
         res.update(q_calibration(self.learner, self.make_env(len(few)), few, self.cfg.gamma,
                                  self.cfg.reward_scale, self.cfg.hover_deadzone,
                                  self.episode_steps))
-        row = {"episode": self.episodes, "env_steps": self.env_steps, **res}
-        self.logger.evaluation(row)
-        self.last_eval, self.last_eval_episode = row, self.episodes
-        if self.cfg.keep_best:
-            score = selection_score(row)
-            if self.best_score is None or score > self.best_score:
-                self.best_score, self.best_episode = score, self.episodes
-                save_checkpoint(self.run_dir / "checkpoints" / BEST, self.state_dict(False),
-                                keep=None)
-        return row
+        return record_evaluation(self, res, lambda: self.state_dict(False))
 
     # ------------------------------------------------------------------ state
     def state_dict(self, with_buffer: bool | None = None) -> dict[str, Any]:
@@ -351,10 +339,3 @@ class Trainer:
                    "best_episode": self.best_episode if self.cfg.keep_best else None}
         (self.run_dir / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
 
-
-def selection_score(row: dict[str, Any]) -> tuple[float, ...]:
-    """What ``keep_best`` maximizes: (survival rate, average residual energy) on the BSSN env,
-    the episode reward elsewhere."""
-    if "survival_rate" in row:
-        return (float(row["survival_rate"]), float(row.get("avg_residual_energy_j", 0.0)))
-    return (float(row.get("episode_reward", 0.0)),)
