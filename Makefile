@@ -6,7 +6,7 @@ PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 TORCH_VERSION ?= 2.13.0
 
-.PHONY: setup demo test test-expensive lint bench clean
+.PHONY: setup demo test test-expensive mutate lint bench clean
 
 $(STAMP): pyproject.toml
 	@echo "Installing mcec into $(VENV): pip, PyTorch $(TORCH_VERSION) (a CPU build without an NVIDIA GPU), then mcec and its dependencies; 1-3 minutes"
@@ -29,6 +29,12 @@ test: $(STAMP)
 
 test-expensive: $(STAMP)
 	$(PY) -m pytest -q -m expensive
+
+# Mutation testing (docs/testing.md): cosmic-ray over sim/, the update code and the heuristics,
+# each target in a copy of the tree; not part of `make test`. TARGETS=steering limits it.
+mutate: $(STAMP)
+	$(PY) -m pip install -q "cosmic-ray>=8.4,<9"
+	$(PY) scripts/mutate.py $(TARGETS)
 
 lint: $(STAMP)
 	$(PY) -m ruff check src tests

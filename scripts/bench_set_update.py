@@ -1,7 +1,7 @@
 """Update cost of the set networks (features.kind: set) against the fixed-length networks over
 the egocentric 4 + 4 listed nodes, both with the pointer head, measured in turns in one run
 (mcec.bench.timing.rates), on the paper preset at M = 3, batch 256, one torch thread; and the
-set update with each of the sixth and seventh rounds' options (docs/training-log.md) against it.
+set update with each of the sixth and seventh rounds' options (docs/lab-log.md) against it.
 
     .venv/bin/python scripts/bench_set_update.py [--seconds 3]
 

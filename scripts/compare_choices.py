@@ -16,7 +16,7 @@ For each it prints the share of UAV-slots, the energy of the node being charged 
 the distance and energy of each actor's target, and the prior's logit margin between its own
 choice and the trained one (small: the prior nearly tied them). The reference actor is the
 checkpoint's ``prior_kl`` reference (``actor_ref``), or ``--reference CKPT``'s actor.
-docs/training-log.md, eighth round:
+docs/lab-log.md, eighth round:
 
     .venv/bin/python scripts/compare_choices.py RUN/checkpoints/best.pt --seeds 4
     .venv/bin/python scripts/compare_choices.py RUN/checkpoints/best.pt \\

@@ -8,7 +8,7 @@
 The states come from NJNP playing on validation seeds (states the critic has trained on: the
 warm-up and the guided envs play NJNP). For each case it prints how often the critic (Q_j over
 every node's command, eq. 24's input with the teammates' actions NJNP's) and the actor agree
-with NJNP, and the spread of the critic's values over the nodes' commands. docs/training-log.md,
+with NJNP, and the spread of the critic's values over the nodes' commands. docs/lab-log.md,
 sixth round:
 
     .venv/bin/python scripts/probe_critic.py RUN/checkpoints/ckpt-00000104.pt --seeds 4

@@ -1,6 +1,6 @@
 # mcec reproduce --preset demo (make demo): the shipped policies beside every heuristic, about a
 # minute on 2 cores, no training. The policies are the three training seeds of
-# results/charge-kl-long-heldout (docs/training.md, 'Results'): "MADDPG [set, pointer, prior, KL,
+# results/charge-kl-long-heldout (docs/results.md): "MADDPG [set, pointer, prior, KL,
 # guided, deadzone, global obs, teammates, delta reward]", not the paper's method, the strongest
 # learned configuration so far. Every method plays the same 5 held-out seeds on 2 held-out node
 # maps and on the paper's map; the tuned heuristics are those of mcec tune (docs/baselines.md).

@@ -3,7 +3,7 @@
 # the term differs between UAVs and splits them a little where the charging prior sends all
 # three to the same node (untrained: 606.2 J against 596.3 J, 425 against 674 filter
 # interventions per episode; configs/sweeps/prior-probe-local.yaml). Results:
-# docs/training-log.md, twelfth round.
+# docs/lab-log.md, twelfth round.
 #   mcec sweep configs/sweeps/charge-kl-local-peruav-safe-age.yaml --workers 2
 #   mcec report runs/sweeps/charge-kl-local-peruav-safe-age
 base: charge-kl-local-peruav-safe.yaml

@@ -2,7 +2,7 @@
 # readings, its position and battery, no teammates) with one set actor per UAV
 # (network.set_actor: per_uav), the paper's one actor network per UAV. The shared set actor of
 # charge-kl-local cannot tell co-located UAVs apart and flies all three as one stack; separate
-# actors can split it, though untrained they play alike (docs/training-log.md, eleventh round).
+# actors can split it, though untrained they play alike (docs/lab-log.md, eleventh round).
 #   mcec sweep configs/sweeps/charge-kl-local-peruav.yaml --workers 2
 #   mcec report runs/sweeps/charge-kl-local-peruav
 base: charge-kl-local.yaml

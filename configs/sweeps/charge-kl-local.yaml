@@ -3,7 +3,7 @@
 # position and battery; no teammates' positions), over 6 training seeds. The learned methods of
 # charge-kl read every node's true energy and their teammates' offsets, which leaves IDDPG's
 # local critic little that MADDPG's joint critic adds; here only the joint critic sees where the
-# teammates are, through their observations. What it shows instead (docs/training-log.md, tenth
+# teammates are, through their observations. What it shows instead (docs/lab-log.md, tenth
 # round): the shared set actor cannot tell UAVs apart once they stand on the same spot, and the
 # charging prior sends all three to the same first node, so they fly as one stack. 12 trainings
 # of about 1,350 s each with two at a time: about 2 h 20 min on 2 cores (it ran as two sweeps

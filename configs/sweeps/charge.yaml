@@ -1,5 +1,5 @@
 # The paper comparison of issue 4 with the set-network actor and its charging prior
-# (configs/train/maddpg-set-charge.yaml; docs/training-log.md, seventh round): MADDPG and IDDPG
+# (configs/train/maddpg-set-charge.yaml; docs/lab-log.md, seventh round): MADDPG and IDDPG
 # trained over 3 seeds, the untrained actor ('prior', MADDPG with 0 episodes) and the heuristics,
 # on the same 10 held-out seeds of the paper preset.
 #   mcec sweep configs/sweeps/charge.yaml --workers 2     # about 70 min on 2 cores

@@ -2,7 +2,7 @@
 # heuristics, on `stressed` and `bursty` under the requests information model. Written, with its
 # hypothesis and seeds, before any of its runs started (2026-12-22).
 # Evidence behind the configuration (exploratory probes on stressed, training seed 0, not
-# committed; docs/training-log.md, nineteenth round): MAPPO with job actions and the node scorer
+# committed; docs/lab-log.md, nineteenth round): MAPPO with job actions and the node scorer
 # and eq. 14's reward alone did not move its policy in 480 episodes (gamma 0.95 or 0.995, lr
 # 5e-4 or 3e-3: KL per round ~1e-5, training survival flat at the random-job level of 60 %). With
 # the delivery reward (ppo.delivery_reward 10) its training survival rose from 60.7 % to 69.2 %

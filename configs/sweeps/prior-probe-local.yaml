@@ -1,7 +1,7 @@
 # Untrained per-UAV set actors under the paper's o_j with the safety filter
 # (configs/sweeps/charge-kl-local-peruav-safe.yaml), with five pointer priors: the charging
 # prior, stronger distance terms, and a term for the age of each UAV's own reading. Evaluation
-# only (no training): about 80 s on 2 cores. Results: docs/training-log.md, twelfth round.
+# only (no training): about 80 s on 2 cores. Results: docs/lab-log.md, twelfth round.
 #   mcec sweep configs/sweeps/prior-probe-local.yaml --workers 2
 #   mcec report runs/sweeps/prior-probe-local
 base: charge-kl-local-peruav-safe.yaml

@@ -2,7 +2,7 @@
 # the straight-through pointer (docs/training.md 'Set networks'), over the weight of the worst-off
 # node in its reward, beside the heuristics over their request threshold. 60 episodes per run:
 # validation selection picks an early checkpoint in the 200-episode runs of the transfer sweeps
-# anyway (docs/training-log.md, fifth round). mcec sweep configs/sweeps/tradeoff-set.yaml --workers 2;
+# anyway (docs/lab-log.md, fifth round). mcec sweep configs/sweeps/tradeoff-set.yaml --workers 2;
 # mcec report runs/sweeps/tradeoff-set draws the scatter.
 name: tradeoff-set
 description: Average against minimum residual energy, set-network MADDPG by reward weight and heuristics by threshold.

@@ -1,7 +1,7 @@
 # MADDPG with set networks, the straight-through pointer, the expected gradient over the nodes
 # and set critics that read the node an action flies to (as maddpg-set-target.yaml), with a
 # pointer prior that keeps a UAV on the node it is charging until the node is full (the node
-# feature 'charging') and weighs a node's energy 8x its distance (docs/training-log.md, seventh
+# feature 'charging') and weighs a node's energy 8x its distance (docs/lab-log.md, seventh
 # round).
 # mcec train --config configs/train/maddpg-set-charge.yaml --seed S [--algo iddpg]. The env
 # section is the paper preset; the actors read every node's true energy

@@ -1,7 +1,7 @@
 # MADDPG with set networks, the straight-through pointer, the expected gradient over the nodes
 # (pointer_gradient: expected) and set critics that read the node an action flies to
 # (network.critic_readout: target): the first configuration whose training improved on its
-# untrained actor (docs/training-log.md, sixth round).
+# untrained actor (docs/lab-log.md, sixth round).
 # mcec train --config configs/train/maddpg-set-target.yaml --seed S [--algo iddpg]. The env
 # section is the paper preset; the actors read every node's true energy
 # (observation.global_nodes) and the teammates' offsets; evaluate with the same observation flags.

@@ -1,4 +1,4 @@
-# MATD3 with the pointer actor head (docs/training-log.md, 'Third round'): the configuration that
+# MATD3 with the pointer actor head (docs/lab-log.md, 'Third round'): the configuration that
 # learns to charge on the paper preset. mcec train --config configs/train/matd3-pointer.yaml
 # --seed S. The env section is the paper preset; the training section sets what differs from
 # the trainer's defaults. The actors read every node's true energy (observation.global_nodes), as

@@ -63,7 +63,8 @@ def test_every_training_config_file_resolves(path: Path) -> None:
     ("network.actor_hidden=[100000,100000]", "train.network: actor_hidden [100000, 100000]"),
     ("actor_lr=1e6", "train.actor_lr"),
     ("critic_lr=1e6", "train.critic_lr"),
-    ("reward_scale=1e308", "train.reward_scale"),
+    ("reward_scale=2", "reward_scale: a retired option"),
+    ("network.pointer_temperature=0.5", "network.pointer_temperature: a retired option"),
     ("noise.sigma_start=1e9", "sigma_start"),
 ])
 def test_bad_training_settings_are_one_line_errors(setting: str, names: str, tmp_path: Path,

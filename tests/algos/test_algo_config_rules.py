@@ -49,3 +49,45 @@ def test_mlp_parameter_count_by_hand() -> None:
     from mcec.algos.guards import mlp_parameters
 
     assert mlp_parameters([3, 4, 2]) == (3 + 1) * 4 + (4 + 1) * 2
+
+
+def test_retired_options_are_read_at_their_value_only_and_keep_run_names() -> None:
+    from mcec.config.retired import RETIRED
+    from mcec.experiments.spec import RunSpec
+
+    old = {"reward_scale": 1.0, "network": {"pointer_temperature": 1.0, "actor_hidden": [32]},
+           "noise": {"ou_theta": 0.15}}
+    assert TrainConfig(**old) == TrainConfig(network={"actor_hidden": [32]})
+    for dotted, value in RETIRED.items():
+        section, _, leaf = dotted.rpartition(".")
+        bad: dict[str, object] = {section: {leaf: value * 2}} if section else {leaf: value * 2}
+        with pytest.raises(ValueError, match=f"{dotted}: a retired option"):
+            TrainConfig(**bad)
+    # A folder written when the options existed hashed them in its dump at their value: the
+    # identity puts them back, so a dump without them names the same run.
+    env = {"scenario": {"episode_steps": 5}}
+    now = TrainConfig().model_dump(mode="json")
+    before = {**now, "reward_scale": 1.0,
+              "network": {**now["network"], "pointer_temperature": 1.0,
+                          "critic_readout_scale": 0.05},
+              "noise": {**now["noise"], "ou_theta": 0.15}}
+    spec = {"method": "maddpg", "seed": 0, "env": env}
+    assert RunSpec(**spec, train=now).run_id == RunSpec(**spec, train=before).run_id
+    assert RunSpec(**spec, train=now).training_id == RunSpec(**spec, train=before).training_id
+    changed = {**before, "noise": {**before["noise"], "ou_theta": 0.3}}
+    assert RunSpec(**spec, train=changed).run_id != RunSpec(**spec, train=now).run_id
+
+
+@pytest.mark.parametrize(("settings", "field"), [
+    ({"features": {"kind": "egocentric", "k_nearest": 0, "k_neediest": 0}}, "k_nearest"),
+    ({"guided_envs": 2}, "guided_envs"),
+    ({"guided_envs": 8, "num_envs": 8, "warmup_controller": "njnp"}, "guided_envs"),
+])
+def test_feature_and_guide_rules_name_their_field(settings: dict[str, object],
+                                                  field: str) -> None:
+    with pytest.raises(ValueError, match=field):
+        TrainConfig(**settings)
+    if field == "k_nearest":
+        TrainConfig(features={"kind": "egocentric", "k_nearest": 1, "k_neediest": 0})
+    else:
+        TrainConfig(guided_envs=7, num_envs=8, warmup_controller="njnp")

@@ -47,15 +47,15 @@ class ConstantCritic:
 
 
 def test_q_calibration_against_the_played_returns(env_cfg: EnvConfig) -> None:
-    seeds, gamma, scale = [5, 6], 0.9, 2.0
+    seeds, gamma = [5, 6], 0.9
     make = bssn_factory(env_cfg)
-    out = q_calibration(ConstantCritic(3.0, 3), make(2), seeds, gamma, scale,  # type: ignore[arg-type]
+    out = q_calibration(ConstantCritic(3.0, 3), make(2), seeds, gamma,  # type: ignore[arg-type]
                         0.0, env_cfg.scenario.episode_steps)
     # The same episodes stepped here: 20 slots < the horizon, so every step counts.
     env = make(2)
     env.reset(seed=seeds)
     rewards = np.stack([env.step(np.zeros((2, 3, 3)))[1] for _ in range(20)])  # (T, B, M)
-    want = np.mean([[sum(gamma**k * scale * rewards[t + k, b, j] for k in range(20 - t))
+    want = np.mean([[sum(gamma**k * rewards[t + k, b, j] for k in range(20 - t))
                      for t in range(20)] for b in range(2) for j in range(3)])
     assert out["q_eval"] == pytest.approx(3.0)
     assert out["return_eval"] == pytest.approx(want, rel=1e-12)

@@ -136,15 +136,6 @@ def test_n_step_transitions_bootstrap_with_their_own_discount() -> None:
                                .expand(3, 3))
 
 
-def test_reward_scale_applies_to_rewards_only() -> None:
-    lr = learner(cfg(gamma=0.5, reward_scale=0.1))
-    with torch.no_grad():
-        lr.critic_target.mlp.net.out.weight.zero_()
-        lr.critic_target.mlp.net.out.bias.fill_(4.0)
-    z = lr.td_target(_batch([0.0], [10.0]))
-    torch.testing.assert_close(z, torch.full((3, 1), 1.0 + 0.5 * 4.0))
-
-
 def test_matd3_smoothing_stays_in_action_bounds() -> None:
     lr = learner(cfg(algo="matd3", target_noise=10.0, target_noise_clip=0.5))
     seen: list[torch.Tensor] = []

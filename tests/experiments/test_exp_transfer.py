@@ -53,6 +53,9 @@ def test_runs_that_differ_only_in_the_eval_env_share_one_training(write_sweep: A
     del data["train"]["ppo"]  # and at PPOConfig's defaults
     del data["eval"]["layouts"]  # and at 0
     del data["pretrained"]  # and at None
+    data["train"]["reward_scale"] = 1.0  # retired options count at their value (RETIRED)
+    data["train"]["network"].update(pointer_temperature=1.0, critic_readout_scale=0.05)
+    data["train"]["noise"]["ou_theta"] = 0.15
     text = json.dumps(data, sort_keys=True, separators=(",", ":"))
     assert alone.digest == hashlib.sha256(text.encode()).hexdigest()[:12]
     # sharing follows from the other runs of the sweep: it must not change a run's identity

@@ -24,6 +24,21 @@ def test_far_goal_full_speed_near_goal_exact() -> None:
     np.testing.assert_array_equal(a[0, 2], 0.0)
 
 
+def test_free_altitude_steers_back_to_the_flight_altitude() -> None:
+    cfg = load_env_config("paper", {"uav.altitude_mode": "free", "uav.altitude_m": 20.0,
+                                    "uav.min_altitude_m": 10.0})
+    # A UAV at 32 m with a goal 36 m away on the ground: the command's vertical part brings it
+    # down 12 m to 20 m, both parts in one slot (within reach), so a = (36, 0, -12) / 96.
+    pos = np.array([[[100.0, 100.0, 32.0], [100.0, 100.0, 20.0],
+                     [100.0, 100.0, 20.0 + 2 * REACH]]])
+    goal = np.array([[[136.0, 100.0], [100.0, 100.0], [100.0, 100.0]]])
+    a = steer(pos, goal, np.array([[True, True, True]]), cfg)
+    np.testing.assert_allclose(a[0, 0], [36.0 / REACH, 0.0, -12.0 / REACH], rtol=1e-12)
+    np.testing.assert_array_equal(a[0, 1], 0.0)  # on its goal at the flight altitude: hover
+    # Far above: the vertical command is cut to ||a|| = 1, like a horizontal one.
+    np.testing.assert_allclose(a[0, 2], [0.0, 0.0, -1.0], rtol=1e-12)
+
+
 def test_uav_lands_on_its_node_then_hovers_and_charges(hand: Any) -> None:
     env = hand([[550.0, 500.0], [900.0, 900.0]], [100.0, 700.0], [0.1, 0.1], [[500.0, 500.0]])
     target = np.array([[0]])

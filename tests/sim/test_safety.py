@@ -129,3 +129,161 @@ def test_a_jam_toward_one_point_keeps_moving_and_stays_safe() -> None:
     assert moved.any()
     now = np.linalg.norm(pos[0, :, :2] - centre, axis=1)
     assert now.min() < 3.0 < 15.0 <= start.min() + 1e-9  # one UAV got close to the point
+
+
+def _core(xyz: list[list[float]], battery: list[float] | None = None,
+          overrides: dict[str, Any] | None = None) -> Any:
+    """A one-env core with the shield on and the UAVs placed by hand (V_max 15 m/s, 6.4 s
+    slots: 96 m per slot; hover at <= 1.5 m/s; D_safe 10 m, margin 0.5 m)."""
+    import mcec
+
+    env = mcec.make_vec_env(1, overrides={**SHIELD, "scenario.num_uavs": len(xyz),
+                                          "nodes.consumption_process": "constant",
+                                          **(overrides or {})})
+    env.reset(seed=0)
+    s = env.core.state
+    s.uav_pos[0] = np.asarray(xyz, dtype=np.float64)
+    if battery is not None:
+        s.battery[0] = np.asarray(battery, dtype=np.float64)
+    return env.core
+
+
+def test_shield_clips_actions_to_the_unit_box_where_it_leaves_them() -> None:
+    core = _core([[100.0, 100.0, 10.0], [800.0, 800.0, 10.0]])
+    out, changed, _ = core.shield(np.array([[[3.0, -2.0, 0.4], [0.5, 1.5, -7.0]]]))
+    np.testing.assert_array_equal(out[0], [[1.0, -1.0, 0.4], [0.5, 1.0, -1.0]])
+    assert not changed.any()
+
+
+def test_only_a_uav_slow_enough_to_dock_is_exempt_at_a_depot() -> None:
+    depot = {"depots.positions_m": [[500.0, 500.0]]}
+    # Creeping at 1.2 m/s (7.68 m per slot, below the 1.5 m/s hover speed) in -x onto the
+    # depot, ending 5 m apart: both dock, on separate pads, and keep their commands.
+    creep = -1.2 / 15.0
+    core = _core([[506.0, 500.0, 10.0], [511.0, 500.0, 10.0]], overrides=depot)
+    out, changed, _ = core.shield(np.array([[[creep, 0.0, 0.0], [creep, 0.0, 0.0]]]))
+    assert not changed.any()
+    np.testing.assert_array_equal(out[0, :, 0], [creep, creep])
+    # Crossing the depot at 12 m per slot (1.875 m/s, faster than hovering) is flying: ending
+    # 8 m from the depot and 8 m from a UAV hovering outside its radius, the shield steps in.
+    fast = 12.0 / 6.4 / 15.0
+    core = _core([[496.0, 500.0, 10.0], [516.0, 500.0, 10.0]], overrides=depot)
+    _, changed, _ = core.shield(np.array([[[fast, 0.0, 0.0], [0.0, 0.0, 0.0]]]))
+    assert changed[0].any()
+
+
+def test_the_shield_guards_uavs_with_any_charge_and_ignores_depleted_ones() -> None:
+    toward = np.array([[[0.0, 0.0, 0.0], [-4.0 / 6.4 / 15.0, 0.0, 0.0]]])  # ends 6 m from UAV 0
+    # UAV 0 has landed for good (battery 0): it is not in the way, UAV 1 keeps its command.
+    core = _core([[300.0, 300.0, 10.0], [310.0, 300.0, 10.0]], battery=[0.0, 1e5])
+    _, changed, _ = core.shield(toward)
+    assert not changed.any()
+    # With half a joule left UAV 0 still flies, and UAV 1 must keep clear of it.
+    core = _core([[300.0, 300.0, 10.0], [310.0, 300.0, 10.0]], battery=[0.5, 1e5])
+    _, changed, _ = core.shield(toward)
+    assert changed[0, 1]
+
+
+def test_predictions_that_coincide_are_split_along_the_current_offset() -> None:
+    # Both commanded onto (200, 500) from 10 m either side: the predicted offset is 0, so the
+    # push follows the current offset (UAV 0 stays on the left), along x only.
+    pos = np.array([[[190.0, 500.0, 10.0], [210.0, 500.0, 10.0]]])
+    vel = np.array([[[10.0 / DT, 0.0, 0.0], [-10.0 / DT, 0.0, 0.0]]])
+    new, _, _ = safety_filter(pos, vel, np.ones((1, 2), dtype=bool), D, 0.5, DT, 1000.0,
+                              10.0, 10.0, VMAX, iterations=1)
+    end = pos + new * DT
+    np.testing.assert_allclose(end[0, :, 0], [194.75, 205.25], rtol=1e-12)
+    np.testing.assert_allclose(end[0, :, 1], [500.0, 500.0], rtol=1e-12)
+
+
+def test_stacked_uavs_are_split_along_x() -> None:
+    # Same position, both hovering: no offset to follow, so the push is along +x for UAV 0.
+    pos = np.array([[[300.0, 300.0, 10.0], [300.0, 300.0, 10.0]]])
+    new, _, _ = safety_filter(pos, np.zeros((1, 2, 3)), np.ones((1, 2), dtype=bool), D, 0.5,
+                              DT, 1000.0, 10.0, 10.0, VMAX, iterations=1)
+    end = pos + new * DT
+    np.testing.assert_allclose(end[0, :, :2], [[305.25, 300.0], [294.75, 300.0]], rtol=1e-12)
+
+
+def test_an_environment_without_conflict_is_untouched_beside_one_with_it() -> None:
+    pos = np.array([[[100.0, 500.0, 10.0], [300.0, 500.0, 10.0]],
+                    [[100.0, 500.0, 10.0], [600.0, 500.0, 10.0]]])
+    vel = np.array([[[VMAX, 0.0, 0.0], [-VMAX, 0.0, 0.0]],
+                    [[VMAX, 0.0, 0.0], [0.0, VMAX, 0.0]]])
+    new, changed, _ = safety_filter(pos, vel, np.ones((2, 2), dtype=bool), D, 0.5, DT,
+                                    1000.0, 10.0, 10.0, VMAX)
+    assert changed[0].all() and not changed[1].any()
+    np.testing.assert_array_equal(new[1], vel[1])
+
+
+def test_ending_exactly_d_safe_apart_is_too_close() -> None:
+    # Eq. 4 counts a pair at D_safe as colliding, so the fallback must too: UAV 1 would end
+    # exactly 10 m from UAV 0 (1 s slot, exact binary values) and yields; the projection is off.
+    pos = np.array([[[100.0, 500.0, 10.0], [120.0, 500.0, 10.0]]])
+    vel = np.array([[[0.0, 0.0, 0.0], [-10.0, 0.0, 0.0]]])
+    new, changed, infeasible = safety_filter(pos, vel, np.ones((1, 2), dtype=bool), D, 0.5,
+                                             1.0, 1000.0, 10.0, 10.0, VMAX, iterations=0)
+    np.testing.assert_array_equal(new[0, 1], [0.0, 0.0, 0.0])
+    assert changed[0, 1] and infeasible[0] == 0
+
+
+def test_the_fallback_ignores_a_pair_with_an_unprotected_uav() -> None:
+    # UAV 0 is docked (inactive): UAV 1 may end 5 m from it, and only UAV 1's own pairs count.
+    pos = np.array([[[100.0, 500.0, 10.0], [120.0, 500.0, 10.0]]])
+    vel = np.array([[[0.0, 0.0, 0.0], [-15.0, 0.0, 0.0]]])
+    active = np.array([[False, True]])
+    new, changed, infeasible = safety_filter(pos, vel, active, D, 0.5, 1.0, 1000.0, 10.0, 10.0,
+                                             VMAX, iterations=0)
+    np.testing.assert_array_equal(new, vel)
+    assert not changed.any() and infeasible[0] == 0
+
+
+def test_docking_includes_the_radius_and_the_hover_speed_themselves() -> None:
+    # Exact binary values: 1 s slots, V_max 16 m/s, hover at 0.125 V_max = 2 m/s. UAV 0 moves
+    # 2 m (at the hover speed) to end exactly 10 m (the radius) from the depot: it docks, as in
+    # the env's docking rule (<= both), so UAV 1, hovering 6 m away outside the radius, does not
+    # make the shield step in.
+    core = _core([[508.0, 500.0, 10.0], [516.0, 500.0, 10.0]], overrides={
+        "depots.positions_m": [[500.0, 500.0]], "scenario.slot_s": 1.0,
+        "uav.max_speed_mps": 16.0, "charging.hover_speed_fraction": 0.125})
+    _, changed, _ = core.shield(np.array([[[0.125, 0.0, 0.0], [0.0, 0.0, 0.0]]]))
+    assert not changed.any()
+
+
+def test_crossing_paths_are_pushed_apart_along_the_predicted_offset() -> None:
+    # UAV 0 flies +x, UAV 1 +y; they would end 8.5 m apart with UAV 0 to the lower right of
+    # UAV 1, the other way round from where they start. Each keeps its full 96 m step (pushed
+    # sideways, then cut back to its reach), and they end more than D_safe apart on the sides
+    # of the predicted offset.
+    pos = np.array([[[100.0, 500.0, 10.0], [190.0, 410.0, 10.0]]])
+    vel = np.array([[[VMAX, 0.0, 0.0], [0.0, VMAX, 0.0]]])
+    new, _, infeasible = safety_filter(pos, vel, np.ones((1, 2), dtype=bool), D, 0.5, DT,
+                                       1000.0, 10.0, 10.0, VMAX)
+    end = pos + new * DT
+    np.testing.assert_allclose(np.linalg.norm(end[0] - pos[0], axis=1), [96.0, 96.0],
+                               rtol=1e-12)
+    off = end[0, 0, :2] - end[0, 1, :2]
+    assert off[0] > 0 > off[1] and np.linalg.norm(off) > D and infeasible[0] == 0
+    # The reflection (x, y) -> (y - 310, x + 310) swaps the two UAVs and their commands, so the
+    # symmetric push leaves them on a diagonal: the offset is (d, -d).
+    np.testing.assert_allclose(end[0, 1, :2], [end[0, 0, 1] - 310.0, end[0, 0, 0] + 310.0],
+                               rtol=1e-12)
+
+
+def test_a_slow_mover_yields_as_any_mover_does() -> None:
+    # UAV 1 creeps 0.5 m to end exactly D_safe from UAV 0 (1 s slot, projection off): it moves,
+    # so it yields and stays 10.5 m away.
+    pos = np.array([[[100.0, 500.0, 10.0], [110.5, 500.0, 10.0]]])
+    vel = np.array([[[0.0, 0.0, 0.0], [-0.5, 0.0, 0.0]]])
+    new, _, infeasible = safety_filter(pos, vel, np.ones((1, 2), dtype=bool), D, 0.5, 1.0,
+                                       1000.0, 10.0, 10.0, VMAX, iterations=0)
+    np.testing.assert_array_equal(new[0, 1], [0.0, 0.0, 0.0])
+    assert infeasible[0] == 0
+
+
+def test_a_pair_starting_exactly_d_safe_apart_is_reported() -> None:
+    # Hovering 10 m apart with the projection off: still colliding by eq. 4 (<= D_safe).
+    pos = np.array([[[100.0, 500.0, 10.0], [110.0, 500.0, 10.0]]])
+    _, _, infeasible = safety_filter(pos, np.zeros((1, 2, 3)), np.ones((1, 2), dtype=bool), D,
+                                     0.5, 1.0, 1000.0, 10.0, 10.0, VMAX, iterations=0)
+    assert infeasible[0] == 1

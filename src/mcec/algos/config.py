@@ -22,8 +22,9 @@ from mcec.algos.model_config import (  # re-exported: TrainConfig's parts
     _Frozen,
 )
 from mcec.algos.ppo_config import PPO_ALGOS, PPOConfig
+from mcec.config.retired import RETIRED, drop_retired
 
-__all__ = ["OFF_POLICY_OPTIONS", "Algo", "CriticInput", "FeatureConfig", "NetworkConfig",
+__all__ = ["OFF_POLICY_OPTIONS", "RETIRED", "Algo", "CriticInput", "FeatureConfig", "NetworkConfig",
            "NoiseConfig", "TrainConfig"]
 
 Algo = Literal["maddpg", "iddpg", "matd3", "mappo", "ippo"]
@@ -83,8 +84,6 @@ class TrainConfig(_Frozen):
         1e-3, ge=0, description="Penalty on the actor's squared pre-tanh output, keeps tanh out "
         "of saturation (the original MADDPG code uses 1e-3)."
     )
-    reward_scale: float = Field(1.0, gt=0, le=1e6, description="Rewards are multiplied by this "
-                                "in eq. 22.")
     bc_alpha: float | None = Field(
         None, gt=0, description="TD3+BC (Fujimoto & Gu 2021): the actor maximises lambda Q_j - "
         "||mu_j(o_j) - a_j||^2 over the buffer's actions a_j, lambda = bc_alpha / mean |Q_j| "
@@ -217,6 +216,11 @@ class TrainConfig(_Frozen):
         "preset (e.g. observation.see_teammates); stored in the resolved config."
     )
 
+    @model_validator(mode="before")
+    @classmethod
+    def _retired(cls, data: Any) -> Any:
+        return drop_retired(data) if isinstance(data, dict) else data
+
     @field_validator("env_overrides", mode="before")
     @classmethod
     def _dotted(cls, v: Any) -> Any:
@@ -269,7 +273,8 @@ class TrainConfig(_Frozen):
         return self
 
     @model_validator(mode="after")
-    def _buffer(self) -> TrainConfig:
+    def _features(self) -> TrainConfig:
+        """The node features the networks need exist."""
         if self.network.actor_head == "pointer" and self.features.kind == "raw":
             raise ValueError("network.actor_head: pointer needs features.kind: egocentric or "
                              "set (it points at nodes)")
@@ -278,10 +283,24 @@ class TrainConfig(_Frozen):
         if lists and self.features.k_nearest + self.features.k_neediest == 0:
             raise ValueError("features: k_nearest and k_neediest are both 0, so the egocentric "
                              "features list no node")
+        if self.network.set_actor == "per_uav" and not self.set_networks:
+            raise ValueError("network.set_actor: per_uav needs features.kind: set (the "
+                             "fixed-length actors are one network per UAV already unless "
+                             "network.share_parameters)")
+        return self
+
+    @model_validator(mode="after")
+    def _guide(self) -> TrainConfig:
+        """Some training envs play the actors."""
         if self.guided_envs and (self.warmup_controller is None
                                  or self.guided_envs >= self.num_envs):
             raise ValueError("guided_envs: needs a warmup_controller and must be below num_envs "
                              "(some envs must play the actors)")
+        return self
+
+    @model_validator(mode="after")
+    def _set_losses(self) -> TrainConfig:
+        """The set-network loss terms have the set critics and pointer they read."""
         if self.network.critic_readout == "target" and not self.set_critics:
             raise ValueError("network.critic_readout: target needs set critics (features.kind: "
                              "set, critic_view: same, critic features)")
@@ -298,10 +317,11 @@ class TrainConfig(_Frozen):
         if self.prior_kl > 0 and not (self.set_networks and self.network.actor_head == "pointer"):
             raise ValueError("prior_kl: needs features.kind: set and network.actor_head: pointer "
                              "(it compares the pointer's softmax over the nodes)")
-        if self.network.set_actor == "per_uav" and not self.set_networks:
-            raise ValueError("network.set_actor: per_uav needs features.kind: set (the "
-                             "fixed-length actors are one network per UAV already unless "
-                             "network.share_parameters)")
+        return self
+
+    @model_validator(mode="after")
+    def _buffer(self) -> TrainConfig:
+        """The replay buffer can reach the learning start."""
         need = max(self.batch_size, self.warmup_steps, self.num_envs)
         if self.buffer_size < need:
             raise ValueError(

@@ -2,9 +2,9 @@
 
 :func:`q_calibration` plays the deterministic policy (with its hover map, as evaluation does) and
 compares, at every step, each agent's critic value Q_j(x_t, a_t) of the action taken with the
-realised discounted return G_j,t = sum_k gamma^k s r_j,t+k (s: ``reward_scale``, the scale the
-critic learns). A critic that tracks the policy's value gives ``q_gap`` near 0; one far above the
-return is overestimating, the failure that lets an actor chase values that are not there.
+realised discounted return G_j,t = sum_k gamma^k r_j,t+k. A critic that tracks the policy's
+value gives ``q_gap`` near 0; one far above the return is overestimating, the failure that lets
+an actor chase values that are not there.
 
 Episodes end at the step limit T, where the return is cut: only steps at least
 :func:`horizon` before the end count (there gamma^(T - t) < 0.01), unless the episode is too short
@@ -47,12 +47,12 @@ def discounted_returns(rewards: np.ndarray, gamma: float) -> np.ndarray:
 
 @torch.no_grad()
 def q_calibration(learner: Learner, env: VecEnv, seeds: Sequence[int], gamma: float,
-                  reward_scale: float, deadzone: float, steps: int) -> dict[str, float]:
+                  deadzone: float, steps: int) -> dict[str, float]:
     """Mean critic value, mean realised return and their difference over the first episode of
     each seed, every agent, and the steps at least :func:`horizon` before the end.
 
     Returns ``q_eval``, ``return_eval`` and ``q_gap`` (= q_eval - return_eval), in the critic's
-    units (eq. 14 rewards times ``reward_scale``).
+    units (eq. 14 rewards).
     """
     obs, info = env.reset(seed=list(seeds))
     state = info.get("state")
@@ -67,7 +67,7 @@ def q_calibration(learner: Learner, env: VecEnv, seeds: Sequence[int], gamma: fl
         obs, rewards, _, _, info = env.step(hover_deadzone(act, deadzone))
         state = info.get("state")
         q_rows.append(q.transpose(0, 1).cpu().numpy())
-        r_rows.append(reward_scale * np.asarray(rewards, dtype=np.float64))
+        r_rows.append(np.asarray(rewards, dtype=np.float64))
         if np.asarray(info["episode_done"]).any():
             break
     q_t, g_t = np.stack(q_rows), discounted_returns(np.stack(r_rows), gamma)  # (T, B, M)

@@ -276,7 +276,7 @@ class Learner:
 
     @torch.no_grad()
     def td_target(self, batch: Batch, hand: bool | None = None) -> Tensor:
-        """Eq. (22): z_j = s r_j + gamma (1 - terminated) Q'_j(O', mu'_1(o'_1), ..., mu'_M(o'_M)),
+        """Eq. (22): z_j = r_j + gamma (1 - terminated) Q'_j(O', mu'_1(o'_1), ..., mu'_M(o'_M)),
         (M, W); with twin critics the minimum of the two target heads. For n-step transitions
         r_j is the discounted sum of h rewards and gamma is gamma^h (``batch.discount``)."""
         cfg = self.cfg
@@ -302,7 +302,7 @@ class Learner:
         # Bootstrap unless the episode *terminated*: a truncation at the step limit is not a
         # terminal state of the MDP, so its next value counts.
         gamma = cfg.gamma if batch.discount is None else batch.discount  # gamma^h, n-step
-        return cfg.reward_scale * batch.rewards + gamma * (1.0 - batch.terminated) * q_next
+        return batch.rewards + gamma * (1.0 - batch.terminated) * q_next
 
     def _actor_step(self, batch: Batch, stats: dict[str, Tensor] | None = None,
                     inputs: tuple[Tensor, Tensor] | None = None,

@@ -55,12 +55,9 @@ class NetworkConfig(_Frozen):
     actor_head: Literal["mlp", "pointer"] = Field(
         "mlp", description="mlp: the action is tanh of the actor MLP's output (eq. 12). pointer "
         "(needs features.kind: egocentric or set): the horizontal velocity is sum_i "
-        "softmax(logits / pointer_temperature)_i reach_i over the listed nodes' reach commands "
+        "softmax(logits)_i reach_i over the listed nodes' reach commands "
         "(every node with set), z a tanh unit; a one-hot softmax flies to node i and stops on "
         "it (mcec.algos.networks.Actor, mcec.algos.set_networks.SetActor)."
-    )
-    pointer_temperature: float = Field(
-        1.0, gt=0, description="Softmax temperature of the pointer head's logits."
     )
     pointer_mode: Literal["soft", "straight_through"] = Field(
         "soft", description="soft: the velocity is the softmax mixture of reach commands. "
@@ -96,12 +93,9 @@ class NetworkConfig(_Frozen):
         "pool", description="Set critics: what the value reads of the nodes. pool: the mean and "
         "maximum of the node embeddings, the same for every action. target: also the "
         "embedding of the node the action flies to, sum_i softmax_i(-||a_xy - c_i||^2 / s^2) "
-        "e_i over the nodes' commands c_i (s = critic_readout_scale): with pooling alone the "
-        "critic cannot tell which node a command goes to, and so not what that node needs."
-    )
-    critic_readout_scale: float = Field(
-        0.05, gt=0, description="s of critic_readout: target, in action units. Commands toward "
-        "two far nodes 10 degrees apart differ by 0.17; exploration noise is 0.05-0.1."
+        "e_i over the nodes' commands c_i (s = 0.05 action units; commands toward two far "
+        "nodes 10 degrees apart differ by 0.17): with pooling alone the critic cannot tell "
+        "which node a command goes to, and so not what that node needs."
     )
 
     @model_validator(mode="after")
@@ -126,7 +120,8 @@ class NoiseConfig(_Frozen):
     """Exploration noise xi of eq. (16), annealed linearly over env steps."""
 
     kind: Literal["gaussian", "ou"] = Field(
-        "gaussian", description="Gaussian (TD3's choice) or Ornstein-Uhlenbeck (DDPG's)."
+        "gaussian", description="Gaussian (TD3's choice) or Ornstein-Uhlenbeck (DDPG's, "
+        "mean reversion theta = 0.15 per step)."
     )
     sigma_start: float = Field(0.3, ge=0, le=10, description="Noise scale at the first step "
                                "(actions lie in [-1, 1]).")
@@ -134,7 +129,6 @@ class NoiseConfig(_Frozen):
     anneal_fraction: float = Field(
         0.5, gt=0, le=1, description="Fraction of the training budget over which sigma anneals."
     )
-    ou_theta: float = Field(0.15, ge=0, description="OU mean reversion per step.")
 
 
 class FeatureConfig(_Frozen):

@@ -16,6 +16,10 @@ from mcec.algos.vecenv import AgentSpec
 
 AnyActor = Actor | SetActor
 
+CRITIC_READOUT_SCALE = 0.05
+"""s of ``network.critic_readout: target``, in action units (commands toward two far nodes 10
+degrees apart differ by 0.17; exploration noise is 0.05-0.1)."""
+
 
 def make_actor(cfg: TrainConfig, spec: AgentSpec, features: NodeFeatures | None,
                generator: torch.Generator) -> AnyActor:
@@ -26,7 +30,7 @@ def make_actor(cfg: TrainConfig, spec: AgentSpec, features: NodeFeatures | None,
         return SetActor(features, spec.act_dim, net.actor_hidden, net.set_embed,
                         activation=net.activation, final_init=net.final_layer_init,
                         generator=generator, head=net.actor_head,
-                        temperature=net.pointer_temperature, prior=net.pointer_prior,
+                        prior=net.pointer_prior,
                         prior_weights=net.pointer_prior_weights,
                         straight_through=net.pointer_mode == "straight_through",
                         hover=cfg.hover_deadzone,
@@ -34,7 +38,7 @@ def make_actor(cfg: TrainConfig, spec: AgentSpec, features: NodeFeatures | None,
     return Actor(spec.num_agents, spec.obs_dim, spec.act_dim, net.actor_hidden,
                  shared=net.share_parameters, activation=net.activation,
                  final_init=net.final_layer_init, generator=generator, features=features,
-                 head=net.actor_head, temperature=net.pointer_temperature,
+                 head=net.actor_head,
                  straight_through=net.pointer_mode == "straight_through",
                  hover=cfg.hover_deadzone)
 
@@ -51,7 +55,7 @@ def make_critic(cfg: TrainConfig, spec: AgentSpec, features: NodeFeatures | None
         return SetCritic(m, features, a, net.critic_hidden, net.set_embed, heads=heads,
                          scope=cfg.critic_scope, activation=net.activation,
                          final_init=net.final_layer_init, generator=generator,
-                         readout_scale=(net.critic_readout_scale
+                         readout_scale=(CRITIC_READOUT_SCALE
                                         if net.critic_readout == "target" else None),
                          hover=cfg.hover_deadzone)
     obs_in = features.out_dim if features is not None else spec.obs_dim

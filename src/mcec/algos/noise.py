@@ -10,6 +10,9 @@ from numpy.typing import NDArray
 
 from mcec.algos.config import NoiseConfig
 
+OU_THETA = 0.15
+"""The OU process's mean reversion per step (DDPG's value)."""
+
 
 class ExplorationNoise:
     """Noise for (B, M, A) actions from its own ``numpy.random.Generator``.
@@ -37,8 +40,8 @@ class ExplorationNoise:
         if self.cfg.kind == "gaussian":
             return sigma * eps
         # dx = -theta x + sigma dW: unit-variance innovations, scaled at use so annealing applies.
-        self.ou += -self.cfg.ou_theta * self.ou + eps
-        return sigma * self.ou * np.sqrt(self.cfg.ou_theta * (2.0 - self.cfg.ou_theta))
+        self.ou += -OU_THETA * self.ou + eps
+        return sigma * self.ou * np.sqrt(OU_THETA * (2.0 - OU_THETA))
 
     def reset(self, mask: NDArray[np.bool_]) -> None:
         """Restart the OU processes of the environments where ``mask`` is True."""

@@ -278,7 +278,7 @@ class Trainer:
         res = validate(self.policy(), self.env_cfg, self.make_env, seeds)
         few = seeds[:CALIBRATION_SEEDS]
         res.update(q_calibration(self.learner, self.make_env(len(few)), few, self.cfg.gamma,
-                                 self.cfg.reward_scale, self.cfg.hover_deadzone,
+                                 self.cfg.hover_deadzone,
                                  self.episode_steps))
         return record_evaluation(self, res, lambda: self.state_dict(False))
 

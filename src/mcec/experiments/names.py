@@ -32,7 +32,7 @@ OBSERVATION_TAGS = {"observation.global_nodes": "global obs",
                     "observation.node_frame": "node frame"}
 
 HYPERPARAMETERS = ("actor_lr", "critic_lr", "gamma", "tau", "batch_size", "buffer_size",
-                   "n_step", "utd_ratio", "reward_scale", "action_reg", "grad_clip_norm", "noise",
+                   "n_step", "utd_ratio", "action_reg", "grad_clip_norm", "noise",
                    "ppo")
 """TrainConfig fields of Table 1, the optimiser, the exploration noise xi of eq. (16), whose
 process the paper does not give, and the PPO settings of mappo and ippo: changing them tunes the

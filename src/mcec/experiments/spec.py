@@ -15,6 +15,8 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
+from mcec.config.retired import RETIRED
+
 Kind = Literal["learned", "heuristic"]
 
 # TrainConfig fields whose value is a mapping of its own, kept whole when a train section is
@@ -199,8 +201,14 @@ off-policy trainer never reads them."""
 
 
 def _identity(data: dict[str, Any]) -> str:
-    """Canonical JSON of a run's dump, without the identity-neutral fields at their value."""
+    """Canonical JSON of a run's dump, without the identity-neutral fields at their value and
+    with the retired options (:data:`mcec.config.retired.RETIRED`) at theirs."""
     data = copy.deepcopy(data)
+    if isinstance(data.get("train"), dict):  # retired options, at the value every run had
+        for dotted, value in RETIRED.items():
+            section, _, leaf = dotted.rpartition(".")
+            holder = data["train"].setdefault(section, {}) if section else data["train"]
+            holder.setdefault(leaf, value)
     for path, value in IDENTITY_NEUTRAL:
         node: Any = data
         for key in path[:-1]:
