@@ -31,10 +31,11 @@ test-expensive: $(STAMP)
 	$(PY) -m pytest -q -m expensive
 
 # Mutation testing (docs/testing.md): cosmic-ray over sim/, the update code and the heuristics,
-# each target in a copy of the tree; not part of `make test`. TARGETS=steering limits it.
+# each target in a copy of the tree; not part of `make test`. TARGETS=steering limits it, and
+# SAMPLE=0.2 runs a seeded fifth of the mutants.
 mutate: $(STAMP)
 	$(PY) -m pip install -q "cosmic-ray>=8.4,<9"
-	$(PY) scripts/mutate.py $(TARGETS)
+	$(PY) scripts/mutate.py $(TARGETS) $(if $(SAMPLE),--sample $(SAMPLE))
 
 lint: $(STAMP)
 	$(PY) -m ruff check src tests

@@ -22,6 +22,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import random
 import shutil
 import sqlite3
 import subprocess
@@ -57,6 +58,10 @@ TARGETS: dict[str, tuple[list[str], list[str]]] = {
     ),
 }
 COPIED = ("src", "tests", "configs", "pyproject.toml")
+SKIPPED_OPERATORS = ("core/ReplaceBinaryOperator_BitAnd_Mul",)
+"""Operators not run: on the numpy boolean masks this code combines with ``&``, ``*`` is the same
+logical and, so its mutants are equivalent (all 11 of the steering target's were;
+docs/testing.md). ``&`` -> ``//`` is kept: 7 of its 11 there were killed."""
 
 
 def _copy_tree(dest: Path) -> None:
@@ -83,7 +88,9 @@ def _config(files: list[str], tests: list[str], timeout_s: float) -> str:
         "excluded-modules = []\n"
         f"test-command = {json.dumps(command)}\n\n"
         "[cosmic-ray.distributor]\n"
-        'name = "local"\n'
+        'name = "local"\n\n'
+        "[cosmic-ray.filters.operators-filter]\n"
+        f"exclude-operators = {json.dumps(list(SKIPPED_OPERATORS))}\n"
     )
 
 
@@ -96,7 +103,7 @@ def _survivors(session: Path, env: dict[str, str], cwd: Path) -> tuple[int, int,
     survivors: list[str] = []
     for line in out.splitlines():
         item, result = json.loads(line)
-        if result is None:
+        if result is None or result["worker_outcome"] == "skipped":
             continue
         total += 1
         if result["test_outcome"] == "killed":
@@ -108,9 +115,24 @@ def _survivors(session: Path, env: dict[str, str], cwd: Path) -> tuple[int, int,
     return total, killed, survivors
 
 
-def run_target(name: str, timeout_s: float, survivors_only: bool = False) -> str:
+def _sample(session: Path, fraction: float, seed: int) -> None:
+    """Mark all but a seeded ``fraction`` of the pending mutants as skipped (as cosmic-ray's
+    filters do), for a run that must fit a time budget."""
+    with sqlite3.connect(session) as db:
+        pending = [row[0] for row in db.execute(
+            "SELECT job_id FROM work_items WHERE job_id NOT IN (SELECT job_id FROM work_results)"
+            " ORDER BY job_id")]
+        rng = random.Random(seed)
+        drop = [j for j in pending if rng.random() >= fraction]
+        db.executemany("INSERT INTO work_results (worker_outcome, output, job_id) VALUES "
+                       "('SKIPPED', 'not in the sample', ?)", [(j,) for j in drop])
+
+
+def run_target(name: str, timeout_s: float, survivors_only: bool = False,
+               sample: float = 1.0, seed: int = 0) -> str:
     """Mutate one target; with ``survivors_only``, run again only the mutants that survived the
-    last run of it, against the tests as they are now (the session keeps the others' results)."""
+    last run of it, against the tests as they are now (the session keeps the others' results);
+    with ``sample`` < 1, only that seeded fraction of the mutants."""
     files, tests = TARGETS[name]
     work = ROOT / "runs" / "mutate" / name
     tree = work / "tree"
@@ -124,16 +146,20 @@ def run_target(name: str, timeout_s: float, survivors_only: bool = False) -> str
     if survivors_only:
         with sqlite3.connect(session) as db:  # pending again: exec runs work without a result
             db.execute("DELETE FROM work_results WHERE test_outcome = 'SURVIVED'")
-        steps = [["exec", cfg, str(session)]]
+        steps = [[str(CR), "exec", cfg, str(session)]]
     else:
         session.unlink(missing_ok=True)
-        steps = [["init", cfg, str(session)], ["baseline", cfg], ["exec", cfg, str(session)]]
+        steps = [[str(CR), "init", cfg, str(session)], [str(CR), "baseline", cfg],
+                 [str(CR.with_name("cr-filter-operators")), str(session), cfg],
+                 [str(CR), "exec", cfg, str(session)]]
     log = (work / "cosmic-ray.log").open("a" if survivors_only else "w")
     for step in steps:
-        done = subprocess.run([str(CR), *step], cwd=tree, env=env, stdout=log, stderr=log)
+        if step[1] == "exec" and sample < 1.0 and not survivors_only:
+            _sample(session, sample, seed)
+        done = subprocess.run(step, cwd=tree, env=env, stdout=log, stderr=log)
         if done.returncode != 0:
-            return (f"{name}: cosmic-ray {step[0]} failed (exit {done.returncode}); see "
-                    f"{work / 'cosmic-ray.log'}")
+            what = " ".join(Path(a).name for a in step[:2])
+            return f"{name}: {what} failed (exit {done.returncode}); see {work / 'cosmic-ray.log'}"
     total, killed, survivors = _survivors(session, env, tree)
     (work / "survivors.txt").write_text("\n".join(survivors))
     rate = 100.0 * killed / total if total else 0.0
@@ -148,14 +174,18 @@ def main() -> None:
     parser.add_argument("--timeout", type=float, default=120.0, help="seconds per mutant's tests")
     parser.add_argument("--survivors", action="store_true",
                         help="rerun only the last run's surviving mutants, with today's tests")
+    parser.add_argument("--sample", type=float, default=1.0,
+                        help="run this seeded fraction of each target's mutants (default all)")
+    parser.add_argument("--seed", type=int, default=0, help="the sample's seed")
     args = parser.parse_args()
     if not CR.exists():
         sys.exit(f"mutate: {CR} not found; install it: {sys.executable} -m pip install "
                  "'cosmic-ray>=8.4,<9' (make mutate does)")
     names = args.targets or list(TARGETS)
     with ProcessPoolExecutor(max_workers=max(1, args.jobs)) as pool:
-        for line in pool.map(run_target, names, [args.timeout] * len(names),
-                             [args.survivors] * len(names)):
+        n = len(names)
+        for line in pool.map(run_target, names, [args.timeout] * n, [args.survivors] * n,
+                             [args.sample] * n, [args.seed] * n):
             print(line, flush=True)
 
 
