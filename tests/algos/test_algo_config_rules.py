@@ -52,7 +52,7 @@ def test_mlp_parameter_count_by_hand() -> None:
 
 
 def test_retired_options_are_read_at_their_value_only_and_keep_run_names() -> None:
-    from mcec.config.retired import RETIRED
+    from mcec.config.legacy import RETIRED
     from mcec.experiments.spec import RunSpec
 
     old = {"reward_scale": 1.0, "network": {"pointer_temperature": 1.0, "actor_hidden": [32]},
@@ -91,3 +91,19 @@ def test_feature_and_guide_rules_name_their_field(settings: dict[str, object],
         TrainConfig(features={"kind": "egocentric", "k_nearest": 1, "k_neediest": 0})
     else:
         TrainConfig(guided_envs=7, num_envs=8, warmup_controller="njnp")
+
+
+def test_moved_options_are_read_from_their_flat_spelling() -> None:
+    from mcec.experiments.spec import RunSpec
+
+    flat = TrainConfig(n_step=3, cql_alpha=0.0, node_shaping=1.5)
+    assert flat == TrainConfig(experimental={"n_step": 3, "node_shaping": 1.5})
+    assert flat.experimental.n_step == 3 and "n_step" not in TrainConfig.model_fields
+    with pytest.raises(ValueError, match="n_step: given twice"):
+        TrainConfig(n_step=3, experimental={"n_step": 2})
+    # Run identities hash them flat: a folder from before the section names the same run.
+    env = {"scenario": {"episode_steps": 5}}
+    now = flat.model_dump(mode="json")
+    before = {k: v for k, v in now.items() if k != "experimental"} | now["experimental"]
+    spec = {"method": "maddpg", "seed": 0, "env": env}
+    assert RunSpec(**spec, train=now).run_id == RunSpec(**spec, train=before).run_id

@@ -59,10 +59,10 @@ class LoopMATD3:
         for j in range(m):
             mixed = [self.actors[j](obs[j]) if k == j else acts[k] for k in range(m)]
             q = self.critics[0][j](torch.cat([joint_o, *mixed], 1)).squeeze(1)
-            if c.bc_alpha is None:
+            if c.experimental.bc_alpha is None:
                 a_loss = -q.mean()
             else:  # TD3+BC: lambda Q - ||mu - a||^2, lambda = alpha / mean |Q| held fixed
-                lam = c.bc_alpha / q.abs().mean().detach()
+                lam = c.experimental.bc_alpha / q.abs().mean().detach()
                 a_loss = -(lam * q.mean() - (mixed[j] - acts[j]).pow(2).sum(1).mean())
             self.a_opt[j].zero_grad()
             a_loss.backward()

@@ -102,10 +102,11 @@ def test_mappo_critic_is_centralised_and_ippos_local(tmp_path: Path) -> None:
         assert bool(torch.ne(v0, v1).any()) == joint, algo
 
 
-@pytest.mark.parametrize("field, value", [("hover_deadzone", 0.1), ("n_step", 3),
-                                          ("warmup_controller", "njnp")])
-def test_off_policy_options_are_refused(field: str, value: object) -> None:
-    with pytest.raises(ValueError, match=f"algo mappo: {field}: options of the off-policy"):
+@pytest.mark.parametrize("field, value, name", [
+    ("hover_deadzone", 0.1, "hover_deadzone"), ("n_step", 3, "experimental.n_step"),
+    ("warmup_controller", "njnp", "warmup_controller")])
+def test_off_policy_options_are_refused(field: str, value: object, name: str) -> None:
+    with pytest.raises(ValueError, match=f"algo mappo: {name}: options of the off-policy"):
         TrainConfig(algo="mappo", **{field: value})
 
 

@@ -126,23 +126,31 @@ def test_stressed_preset_barely_supplies_the_demand() -> None:
 
 
 def test_identity_neutral_fields_at_their_value_keep_earlier_ids(tiny_sweep: Path) -> None:
+    from mcec.config.legacy import MOVED
     from mcec.experiments.spec import IDENTITY_NEUTRAL, RunSpec
 
     assert (("train", "n_step"), 1) in IDENTITY_NEUTRAL
     run = next(r.run for r in expand(*load_sweep(tiny_sweep)) if r.run.kind == "learned")
-    assert run.train is not None and run.train["n_step"] == 1
+    assert run.train is not None and run.train["experimental"]["n_step"] == 1
     # A folder written before n_step existed has no such key in its run.yaml: same identity.
     before = run.model_dump(mode="json")
-    del before["train"]["n_step"]
+    del before["train"]["experimental"]["n_step"]
     old = RunSpec.model_validate(before)
-    assert old.train is not None and "n_step" not in old.train
+    assert old.train is not None and "n_step" not in old.train["experimental"]
     assert (old.run_id, old.training_id) == (run.run_id, run.training_id)
+    # Nor one written before the experimental section, with n_step flat (the same run).
+    flat = run.model_dump(mode="json")
+    flat["train"].update(flat["train"].pop("experimental"))
+    assert RunSpec.model_validate(flat).run_id == run.run_id
     # Any other value is another run, and another training.
-    three = run.model_copy(update={"train": {**run.train, "n_step": 3}})
+    three = run.model_copy(update={"train": {**run.train, "experimental": {
+        **run.train["experimental"], "n_step": 3}}})
     assert three.run_id != run.run_id and three.training_id != run.training_id
-    assert run.train["n_step"] == 1  # the dump the identity reads is not modified
+    assert run.train["experimental"]["n_step"] == 1  # the dump the identity reads is unchanged
     # The same for every listed field: at its value it leaves the id, at another it changes it.
     for path, value in IDENTITY_NEUTRAL:
+        if path[0] == "train" and path[1] in MOVED:  # listed where the identity hashes it
+            path = ("train", *MOVED[path[1]].split("."))
         at = run.model_dump(mode="json")
         node = at
         for key in path[:-1]:

@@ -46,6 +46,7 @@ def test_runs_that_differ_only_in_the_eval_env_share_one_training(write_sweep: A
     alone = learned[0].model_copy(update={"shared_training": None})
     data = alone.model_dump(mode="json")
     del data["shared_training"]
+    data["train"].update(data["train"].pop("experimental"))  # hashed flat (MOVED)
     del data["train"]["n_step"]  # identity-neutral at 1 (IDENTITY_NEUTRAL, test_exp_spec.py)
     del data["train"]["features"]["energy_estimate"]  # and at False
     del data["train"]["network"]["set_actor"]  # and at "shared"

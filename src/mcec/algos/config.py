@@ -16,16 +16,17 @@ from typing import Any, Literal
 from pydantic import Field, field_validator, model_validator
 
 from mcec.algos.model_config import (  # re-exported: TrainConfig's parts
+    ExperimentalConfig,
     FeatureConfig,
     NetworkConfig,
     NoiseConfig,
     _Frozen,
 )
 from mcec.algos.ppo_config import PPO_ALGOS, PPOConfig
-from mcec.config.retired import RETIRED, drop_retired
+from mcec.config.legacy import read_legacy
 
-__all__ = ["OFF_POLICY_OPTIONS", "RETIRED", "Algo", "CriticInput", "FeatureConfig", "NetworkConfig",
-           "NoiseConfig", "TrainConfig"]
+__all__ = ["OFF_POLICY_OPTIONS", "Algo", "CriticInput", "ExperimentalConfig", "FeatureConfig",
+           "NetworkConfig", "NoiseConfig", "TrainConfig"]
 
 Algo = Literal["maddpg", "iddpg", "matd3", "mappo", "ippo"]
 CriticInput = Literal["joint-obs", "state"]
@@ -52,12 +53,6 @@ class TrainConfig(_Frozen):
     actor_lr: float = Field(1e-4, gt=0, le=1, description="alpha (Table 1).")
     critic_lr: float = Field(1e-3, gt=0, le=1, description="beta (Table 1).")
     gamma: float = Field(0.95, ge=0, lt=1, description="Discount factor (Table 1).")
-    n_step: int = Field(
-        1, ge=1, le=32, description="Steps per stored transition: the target bootstraps after "
-        "n steps, z = s sum_{k<h} gamma^k r_{t+k} + gamma^h (1 - terminated) Q'(O_{t+h}, ...), "
-        "h = n or fewer where the episode ended first (mcec.algos.nstep). 1 is eq. 22; 3 and 5 "
-        "are the values of Rainbow and D4PG."
-    )
     tau: float = Field(0.01, gt=0, le=1, description="Soft-update coefficient, eq. (15) (Table 1).")
     buffer_size: int = Field(
         100_000, gt=0, description="Replay capacity D in transitions (Table 1)."
@@ -84,13 +79,6 @@ class TrainConfig(_Frozen):
         1e-3, ge=0, description="Penalty on the actor's squared pre-tanh output, keeps tanh out "
         "of saturation (the original MADDPG code uses 1e-3)."
     )
-    bc_alpha: float | None = Field(
-        None, gt=0, description="TD3+BC (Fujimoto & Gu 2021): the actor maximises lambda Q_j - "
-        "||mu_j(o_j) - a_j||^2 over the buffer's actions a_j, lambda = bc_alpha / mean |Q_j| "
-        "(2.5 in that paper). With warmup_controller and guided_envs the buffer holds the "
-        "heuristic's actions, so this pulls the actors toward it where the critic is unsure. "
-        "null: eq. 24 alone."
-    )
     pointer_gradient: Literal["deterministic", "expected"] = Field(
         "deterministic", description="How the pointer head's actor learns. deterministic: eq. "
         "24, the critic's action-gradient at mu_j(o_j), which with the straight-through pointer "
@@ -100,28 +88,12 @@ class TrainConfig(_Frozen):
         "the values of the moves it can make rather than extrapolating a gradient to far ones. "
         "Needs features.kind: set, the pointer head and set critics."
     )
-    cql_alpha: float = Field(
-        0.0, ge=0, description="Conservative critics over the nodes (CQL(H), Kumar et al. 2020, "
-        "for a discrete choice): the critic loss adds alpha (logsumexp_i Q_j(o, c_i, a_-j) - "
-        "Q_j(o, a)) over the commands c_i toward every live node, the other action components "
-        "the buffer's. It pushes down the values of moves the buffer does not hold, which a "
-        "critic can rank above charging (scripts/probe_critic.py measures it). Needs "
-        "features.kind: set, the pointer head with pointer_mode: straight_through and set "
-        "critics; 0 disables it."
-    )
     prior_kl: float = Field(
         0.0, ge=0, description="Anchor the pointer to its untrained start: the actor loss adds "
         "this times KL(pi || pi_0) between the softmax over the nodes and that of the actor as "
         "initialised (a frozen copy; KL-regularised RL toward a behaviour prior, as Tirumala et "
         "al. 2020). The policy then leaves the prior's choice only where the critic's gain "
         "outweighs it. Needs features.kind: set and the pointer head; 0 disables it."
-    )
-    critic_warmup_updates: int = Field(
-        0, ge=0, description="Updates at the start of learning that train the critics (and "
-        "soft-update their targets) without moving the actors. A fresh critic's action-gradients "
-        "are noise; with a good initial actor (the pointer prior) or a heuristic's buffer, the "
-        "actor would follow that noise away from where it started before the critic has "
-        "learned anything."
     )
     policy_delay: int = Field(2, ge=1, description="matd3: critic updates per actor update.")
     target_noise: float = Field(0.2, ge=0, description="matd3: std of target smoothing noise.")
@@ -143,18 +115,6 @@ class TrainConfig(_Frozen):
         0, ge=0, description="After the warm-up, this many of the num_envs training envs keep "
         "playing warmup_controller (the others play mu + noise), so that charging transitions "
         "keep entering the buffer. Their episodes are logged like the others."
-    )
-    node_shaping: float = Field(
-        0.0, ge=0, description="Weight w of a potential-based shaping term the trainer adds to "
-        "each UAV's stored reward, w (gamma Phi(o') - Phi(o)) with Phi(o) = -(distance / L to the "
-        "nearest live node observed below node_shaping_full). Potential-based shaping (Ng et al. "
-        "1999) leaves the optimal policies unchanged and gives the approach to a node the dense "
-        "signal that charging alone lacks. The env's reward and the logged rewards are "
-        "untouched. BSSN only."
-    )
-    node_shaping_full: float = Field(
-        0.9, gt=0, le=1, description="Nodes at or above this energy fraction do not attract "
-        "the shaping potential."
     )
     action_mode: Literal["velocity", "target", "job"] = Field(
         "velocity", description="velocity: the paper's continuous velocity actions (eq. 12). "
@@ -211,6 +171,12 @@ class TrainConfig(_Frozen):
         "(docs/performance.md). false (the default): autograd, Optimizer.step and public "
         "torch calls only."
     )
+    experimental: ExperimentalConfig = Field(
+        ExperimentalConfig(), description="Options of the off-policy learner that results in "
+        "docs/lab-log.md rest on, none of them in a shipped configuration (mcec.algos.model_config"
+        ".ExperimentalConfig). The flat spellings (n_step, bc_alpha, ...) of older configs and "
+        "run folders are read into it."
+    )
     env_overrides: dict[str, Any] = Field(
         default_factory=dict, description="Dotted env overrides the run applies on top of the "
         "preset (e.g. observation.see_teammates); stored in the resolved config."
@@ -218,8 +184,8 @@ class TrainConfig(_Frozen):
 
     @model_validator(mode="before")
     @classmethod
-    def _retired(cls, data: Any) -> Any:
-        return drop_retired(data) if isinstance(data, dict) else data
+    def _legacy(cls, data: Any) -> Any:
+        return read_legacy(data) if isinstance(data, dict) else data
 
     @field_validator("env_overrides", mode="before")
     @classmethod
@@ -260,7 +226,7 @@ class TrainConfig(_Frozen):
                                  f"(a categorical policy); {self.algo} acts in velocities")
             return self
         defaults = TrainConfig.model_construct()
-        changed = [k for k in OFF_POLICY_OPTIONS if getattr(self, k) != getattr(defaults, k)]
+        changed = [k for k in OFF_POLICY_OPTIONS if _get(self, k) != _get(defaults, k)]
         if self.features.kind != "raw" and not (self.features.kind == "set"
                                                 and self.action_mode != "velocity"):
             changed.append("features.kind")
@@ -309,7 +275,7 @@ class TrainConfig(_Frozen):
             raise ValueError("pointer_gradient: expected needs features.kind: set with "
                              "critic_view: same and critic features, and network.actor_head: "
                              "pointer (it evaluates the set critic at every node's command)")
-        if self.cql_alpha > 0 and not (
+        if self.experimental.cql_alpha > 0 and not (
                 pointer_set and self.network.pointer_mode == "straight_through"):
             raise ValueError("cql_alpha: needs features.kind: set with critic_view: same and "
                              "critic features, and network.actor_head: pointer with "
@@ -339,7 +305,7 @@ class TrainConfig(_Frozen):
     def uses_bssn_transforms(self) -> bool:
         """Whether the run needs the BSSN env config (the hover map or node features)."""
         return (self.hover_deadzone > 0 or self.features.kind != "raw"
-                or self.warmup_controller is not None or self.node_shaping > 0)
+                or self.warmup_controller is not None or self.experimental.node_shaping > 0)
 
     @property
     def critic_features(self) -> bool:
@@ -387,7 +353,13 @@ class TrainConfig(_Frozen):
         return max(self.batch_size, self.warmup_steps)
 
 
-OFF_POLICY_OPTIONS = ("critic_input", "n_step", "bc_alpha", "pointer_gradient", "cql_alpha",
-                      "prior_kl", "critic_warmup_updates", "hover_deadzone",
-                      "warmup_controller", "guided_envs", "node_shaping", "hand_backward")
-"""TrainConfig fields that change the off-policy learner; mappo and ippo refuse them."""
+def _get(cfg: TrainConfig, dotted: str) -> Any:
+    section, _, leaf = dotted.rpartition(".")
+    return getattr(getattr(cfg, section) if section else cfg, leaf)
+
+
+OFF_POLICY_OPTIONS = ("critic_input", "pointer_gradient", "prior_kl", "hover_deadzone",
+                      "warmup_controller", "guided_envs", "hand_backward",
+                      *(f"experimental.{k}" for k in ExperimentalConfig.model_fields))
+"""TrainConfig fields (dotted within a section) that change the off-policy learner; mappo and
+ippo refuse them."""

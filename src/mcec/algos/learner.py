@@ -150,7 +150,7 @@ class Learner:
         return (isinstance(actor, Actor) and actor.head == "mlp" and not actor.mlp.shared
                 and len(actor.mlp.net.layers) > 0
                 and isinstance(critic, Critic) and not critic.mlp.shared
-                and cfg.network.activation in backprop.BACKWARD and cfg.cql_alpha == 0
+                and cfg.network.activation in backprop.BACKWARD and cfg.experimental.cql_alpha == 0
                 and cfg.prior_kl == 0 and cfg.pointer_gradient == "deterministic")
 
     # ------------------------------------------------------------------ critic inputs
@@ -223,9 +223,9 @@ class Learner:
             # Eq. 21 per agent and head, summed: sum over heads, agents and the batch of
             # squared errors, over W (one fused kernel forward and backward)
             critic_loss = nn.functional.mse_loss(q, z.expand_as(q), reduction="sum") / q.shape[-1]
-            if cfg.cql_alpha > 0:
+            if cfg.experimental.cql_alpha > 0:
                 cql = self._conservative(batch, q)
-                critic_loss = critic_loss + cfg.cql_alpha * cql
+                critic_loss = critic_loss + cfg.experimental.cql_alpha * cql
             _drop_grads(self._params(self.critic))
             critic_loss.backward()
         self._step(self.critic, self.critic_opt, flats)
@@ -234,7 +234,7 @@ class Learner:
         if cql is not None:
             out["cql_gap"] = cql.detach() / (q.shape[0] * q.shape[1])
         self.num_updates += 1
-        if self.num_updates <= cfg.critic_warmup_updates:
+        if self.num_updates <= cfg.experimental.critic_warmup_updates:
             self.soft_update(actors=False, flats=flats)
         elif self.num_updates % cfg.actor_delay == 0:
             out["actor_loss"] = self._actor_step(batch, out, inputs, flats, hand)
@@ -319,7 +319,7 @@ class Learner:
             with torch.no_grad():
                 loss, q_pi = backprop.actor_loss_grads(
                     self.actor, self.critic, batch.obs, x, a, batch.actions, cfg.action_reg,
-                    cfg.bc_alpha)
+                    cfg.experimental.bc_alpha)
             self._step(self.actor, self.actor_opt, flats)
             return loss / q_pi.shape[0]
         self._release_flats()
@@ -337,7 +337,8 @@ class Learner:
                 mu, pre = self.actor.act_and_pre(batch.obs)
             q_pi = self._actor_values(batch, mu)
         # Eq. 24: ascend Q_j along a_{u_j} = mu_j(o_j)
-        loss = backprop.actor_loss(q_pi, mu, pre, batch.actions, cfg.action_reg, cfg.bc_alpha)[0]
+        loss = backprop.actor_loss(q_pi, mu, pre, batch.actions, cfg.action_reg,
+                                   cfg.experimental.bc_alpha)[0]
         kl = None
         if cfg.prior_kl > 0:
             assert logits is not None

@@ -163,3 +163,52 @@ class FeatureConfig(_Frozen):
         "critics, whose first layer sees each listed node's reach command next to the action). "
         "Only the actor has to run on other N and M; the critics are needed in training only."
     )
+
+
+class ExperimentalConfig(_Frozen):
+    """Options of the off-policy learner kept for the results in docs/lab-log.md that rest on
+    them (n-step targets, TD3+BC, conservative critics, critic-only warm-up, node shaping); no
+    shipped configuration sets them. ``TrainConfig(n_step=3)`` and the other flat spellings are
+    read into this section (:data:`mcec.config.legacy.MOVED`)."""
+
+    n_step: int = Field(
+        1, ge=1, le=32, description="Steps per stored transition: the target bootstraps after "
+        "n steps, z = sum_{k<h} gamma^k r_{t+k} + gamma^h (1 - terminated) Q'(O_{t+h}, ...), "
+        "h = n or fewer where the episode ended first (mcec.algos.nstep). 1 is eq. 22; 3 and 5 "
+        "are the values of Rainbow and D4PG."
+    )
+    bc_alpha: float | None = Field(
+        None, gt=0, description="TD3+BC (Fujimoto & Gu 2021): the actor maximises lambda Q_j - "
+        "||mu_j(o_j) - a_j||^2 over the buffer's actions a_j, lambda = bc_alpha / mean |Q_j| "
+        "(2.5 in that paper). With warmup_controller and guided_envs the buffer holds the "
+        "heuristic's actions, so this pulls the actors toward it where the critic is unsure. "
+        "null: eq. 24 alone."
+    )
+    cql_alpha: float = Field(
+        0.0, ge=0, description="Conservative critics over the nodes (CQL(H), Kumar et al. 2020, "
+        "for a discrete choice): the critic loss adds alpha (logsumexp_i Q_j(o, c_i, a_-j) - "
+        "Q_j(o, a)) over the commands c_i toward every live node, the other action components "
+        "the buffer's. It pushes down the values of moves the buffer does not hold, which a "
+        "critic can rank above charging (scripts/probe_critic.py measures it). Needs "
+        "features.kind: set, the pointer head with pointer_mode: straight_through and set "
+        "critics; 0 disables it."
+    )
+    critic_warmup_updates: int = Field(
+        0, ge=0, description="Updates at the start of learning that train the critics (and "
+        "soft-update their targets) without moving the actors. A fresh critic's action-gradients "
+        "are noise; with a good initial actor (the pointer prior) or a heuristic's buffer, the "
+        "actor would follow that noise away from where it started before the critic has "
+        "learned anything."
+    )
+    node_shaping: float = Field(
+        0.0, ge=0, description="Weight w of a potential-based shaping term the trainer adds to "
+        "each UAV's stored reward, w (gamma Phi(o') - Phi(o)) with Phi(o) = -(distance / L to the "
+        "nearest live node observed below node_shaping_full). Potential-based shaping (Ng et al. "
+        "1999) leaves the optimal policies unchanged and gives the approach to a node the dense "
+        "signal that charging alone lacks. The env's reward and the logged rewards are "
+        "untouched. BSSN only."
+    )
+    node_shaping_full: float = Field(
+        0.9, gt=0, le=1, description="Nodes at or above this energy fraction do not attract "
+        "the shaping potential."
+    )

@@ -117,9 +117,9 @@ class Trainer:
         uses_state = cfg.critic_scope == "joint" and cfg.critic_input == "state"
         self.buffer = ReplayBuffer(cfg.buffer_size, self.spec.num_agents, self.spec.obs_dim,
                                    self.spec.act_dim, self.spec.state_dim if uses_state else None,
-                                   cfg.device, discounts=cfg.n_step > 1)
-        self.nstep = (NStepAccumulator(cfg.n_step, cfg.gamma, cfg.num_envs) if cfg.n_step > 1
-                      else None)
+                                   cfg.device, discounts=cfg.experimental.n_step > 1)
+        n = cfg.experimental.n_step
+        self.nstep = NStepAccumulator(n, cfg.gamma, cfg.num_envs) if n > 1 else None
         self.rng = np.random.default_rng(s_explore)
         shape = (cfg.num_envs, self.spec.num_agents, self.spec.act_dim)
         total = cfg.episodes * self.episode_steps

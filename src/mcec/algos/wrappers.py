@@ -166,9 +166,10 @@ class Guided(VecEnvWrapper):
 
 def wrap_for_training(env: VecEnv, cfg: TrainConfig, env_cfg: EnvConfig | None) -> VecEnv:
     """``env`` with the transforms ``cfg`` asks for (none: ``env`` itself)."""
-    if cfg.node_shaping > 0:
+    if cfg.experimental.node_shaping > 0:
         assert env_cfg is not None  # TrainConfig's rules: node_shaping needs the BSSN env
-        env = NodeShaping(env, env_cfg, cfg.node_shaping, cfg.node_shaping_full, cfg.gamma)
+        x = cfg.experimental
+        env = NodeShaping(env, env_cfg, x.node_shaping, x.node_shaping_full, cfg.gamma)
     if cfg.hover_deadzone > 0:
         env = HoverMap(env, cfg.hover_deadzone)
     if cfg.warmup_controller is not None:

@@ -39,14 +39,14 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 def split_overrides(items: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
     """(train overrides, env overrides) by the key's first part."""
     from mcec.algos.config import TrainConfig
-    from mcec.config.retired import RETIRED
+    from mcec.config.legacy import MOVED, RETIRED
 
     train, env = {}, {}
     for key, value in items.items():
         head, _, rest = key.partition(".")
         if head == "train" and rest:
             train[rest] = value
-        elif head in TrainConfig.model_fields or key in RETIRED:  # retired: refused by name
+        elif head in TrainConfig.model_fields or key in RETIRED or key in MOVED:
             train[key] = value
         else:
             env[key] = value

@@ -62,13 +62,19 @@ def _paper_observation() -> dict[str, Any]:
     return dict(EnvConfig().model_dump(mode="json")["observation"])
 
 
+def _flat_options(dotted: dict[str, Any]) -> dict[str, Any]:
+    return {k.removeprefix("experimental."): v for k, v in dotted.items()}
+
+
 def departures(train: Mapping[str, Any], train_env: Mapping[str, Any] | None = None,
                env: Mapping[str, Any] | None = None) -> list[str]:
     """What a training configuration (a TrainConfig dump) changes of the paper's method, as short
     tags in a fixed order. ``env`` (the evaluation EnvConfig dump, with the method's
     ``env_overrides``) adds observation options that differ from the paper preset's;
     ``train_env`` with it adds a reward changed for training only and random training maps."""
-    t, d = flatten(dict(train)), flatten(_defaults(str(train.get("algo", "maddpg"))))
+    # The experimental section's options are read flat, as run folders before it spelled them.
+    t, d = (_flat_options(flatten(x)) for x in (dict(train),
+                                                _defaults(str(train.get("algo", "maddpg")))))
     tags: list[str] = []
     if t.get("action_mode", "velocity") != "velocity":
         tags.append(f"{t['action_mode']} actions")
@@ -131,8 +137,16 @@ def _observation_tags(t: Mapping[str, Any], env: Mapping[str, Any] | None) -> li
 
 def hyperparameter_changes(train: Mapping[str, Any]) -> dict[str, Any]:
     """Table 1 / optimiser fields that differ from their defaults."""
-    default = _defaults(str(train.get("algo", "maddpg")))
-    return {k: train[k] for k in HYPERPARAMETERS if k in train and train[k] != default.get(k)}
+    default = _experimental_flat(_defaults(str(train.get("algo", "maddpg"))))
+    flat = _experimental_flat(train)
+    return {k: flat[k] for k in HYPERPARAMETERS if k in flat and flat[k] != default.get(k)}
+
+
+def _experimental_flat(train: Mapping[str, Any]) -> dict[str, Any]:
+    """A train dump with its experimental section's options at the top, as before the section."""
+    out = {k: v for k, v in train.items() if k != "experimental"}
+    out.update(train.get("experimental") or {})
+    return out
 
 
 def method_name(train: Mapping[str, Any], train_env: Mapping[str, Any] | None = None,

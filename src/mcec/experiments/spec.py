@@ -15,7 +15,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
-from mcec.config.retired import RETIRED
+from mcec.config.legacy import flat_identity
 
 Kind = Literal["learned", "heuristic"]
 
@@ -191,7 +191,8 @@ IDENTITY_NEUTRAL: tuple[tuple[tuple[str, ...], Any], ...] = (
     (("pretrained",), None),
 )
 """(path in a run's dump, value): fields added after run folders existed, at the value that
-reproduces the runs made before the field. While a field has that value it is left out of the
+reproduces the runs made before the field; paths in the identity's form (moved options flat,
+:func:`mcec.config.legacy.flat_identity`). While a field has that value it is left out of the
 run identity, so adding it keeps the earlier folders valid; any other value is a new run.
 List a field here only once a run with it at that value has been checked bit for bit against
 the code before it (weights, optimizer, buffer and RNG states of a 3-episode set-network
@@ -201,14 +202,12 @@ off-policy trainer never reads them."""
 
 
 def _identity(data: dict[str, Any]) -> str:
-    """Canonical JSON of a run's dump, without the identity-neutral fields at their value and
-    with the retired options (:data:`mcec.config.retired.RETIRED`) at theirs."""
+    """Canonical JSON of a run's dump, without the identity-neutral fields at their value, with
+    the retired options at theirs and the moved ones flat (:func:`mcec.config.legacy
+    .flat_identity`)."""
     data = copy.deepcopy(data)
-    if isinstance(data.get("train"), dict):  # retired options, at the value every run had
-        for dotted, value in RETIRED.items():
-            section, _, leaf = dotted.rpartition(".")
-            holder = data["train"].setdefault(section, {}) if section else data["train"]
-            holder.setdefault(leaf, value)
+    if isinstance(data.get("train"), dict):
+        flat_identity(data["train"])
     for path, value in IDENTITY_NEUTRAL:
         node: Any = data
         for key in path[:-1]:
