@@ -17,6 +17,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from mcec.config import ConfigError, flatten
+from mcec.config.legacy import drop_retired
 from mcec.evaluation.tuning import TUNED_SUFFIX
 
 PAPER_NAMES = {"maddpg": "MCEC-MADDPG", "iddpg": "IDDPG"}
@@ -138,7 +139,7 @@ def _observation_tags(t: Mapping[str, Any], env: Mapping[str, Any] | None) -> li
 def hyperparameter_changes(train: Mapping[str, Any]) -> dict[str, Any]:
     """Table 1 / optimiser fields that differ from their defaults."""
     default = _experimental_flat(_defaults(str(train.get("algo", "maddpg"))))
-    flat = _experimental_flat(train)
+    flat = _experimental_flat(drop_retired(dict(train)))  # a folder from before may list them
     return {k: flat[k] for k in HYPERPARAMETERS if k in flat and flat[k] != default.get(k)}
 
 
