@@ -13,7 +13,7 @@ process each (``--jobs``).
     .venv/bin/python scripts/mutate.py steering --survivors   # after adding tests
 
 Output: per target, the count of mutants killed and survived, and each survivor as a diff in
-``runs/mutate/<target>/survivors.txt``. docs/mutation.md records the last full run and, per
+``runs/mutate/<target>/survivors.txt``. docs/testing.md records the last full run and, per
 survivor, the test that now kills it or the reason it is left (an equivalent mutant, say).
 """
 

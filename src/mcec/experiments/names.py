@@ -11,13 +11,14 @@ rates, gamma, budget) are not part of the name; :func:`hyperparameter_changes` l
 
 from __future__ import annotations
 
+import copy
 import functools
 import re
 from collections.abc import Mapping
 from typing import Any
 
 from mcec.config import ConfigError, flatten
-from mcec.config.legacy import drop_retired
+from mcec.config.legacy import flat_identity
 from mcec.evaluation.tuning import TUNED_SUFFIX
 
 PAPER_NAMES = {"maddpg": "MCEC-MADDPG", "iddpg": "IDDPG"}
@@ -63,8 +64,12 @@ def _paper_observation() -> dict[str, Any]:
     return dict(EnvConfig().model_dump(mode="json")["observation"])
 
 
-def _flat_options(dotted: dict[str, Any]) -> dict[str, Any]:
-    return {k.removeprefix("experimental."): v for k, v in dotted.items()}
+def _legacy_form(train: Mapping[str, Any]) -> dict[str, Any]:
+    """A copy of a train dump in the form run identities hash (moved options flat, retired ones
+    at their value), so folders written before and after those changes read alike."""
+    out = copy.deepcopy(dict(train))
+    flat_identity(out)
+    return out
 
 
 def departures(train: Mapping[str, Any], train_env: Mapping[str, Any] | None = None,
@@ -73,9 +78,7 @@ def departures(train: Mapping[str, Any], train_env: Mapping[str, Any] | None = N
     tags in a fixed order. ``env`` (the evaluation EnvConfig dump, with the method's
     ``env_overrides``) adds observation options that differ from the paper preset's;
     ``train_env`` with it adds a reward changed for training only and random training maps."""
-    # The experimental section's options are read flat, as run folders before it spelled them.
-    t, d = (_flat_options(flatten(x)) for x in (dict(train),
-                                                _defaults(str(train.get("algo", "maddpg")))))
+    t, d = (flatten(_legacy_form(x)) for x in (train, _defaults(str(train.get("algo", "maddpg")))))
     tags: list[str] = []
     if t.get("action_mode", "velocity") != "velocity":
         tags.append(f"{t['action_mode']} actions")
@@ -138,16 +141,9 @@ def _observation_tags(t: Mapping[str, Any], env: Mapping[str, Any] | None) -> li
 
 def hyperparameter_changes(train: Mapping[str, Any]) -> dict[str, Any]:
     """Table 1 / optimiser fields that differ from their defaults."""
-    default = _experimental_flat(_defaults(str(train.get("algo", "maddpg"))))
-    flat = _experimental_flat(drop_retired(dict(train)))  # a folder from before may list them
+    default = _legacy_form(_defaults(str(train.get("algo", "maddpg"))))
+    flat = _legacy_form(train)
     return {k: flat[k] for k in HYPERPARAMETERS if k in flat and flat[k] != default.get(k)}
-
-
-def _experimental_flat(train: Mapping[str, Any]) -> dict[str, Any]:
-    """A train dump with its experimental section's options at the top, as before the section."""
-    out = {k: v for k, v in train.items() if k != "experimental"}
-    out.update(train.get("experimental") or {})
-    return out
 
 
 def method_name(train: Mapping[str, Any], train_env: Mapping[str, Any] | None = None,
