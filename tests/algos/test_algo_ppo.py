@@ -102,6 +102,36 @@ def test_mappo_critic_is_centralised_and_ippos_local(tmp_path: Path) -> None:
         assert bool(torch.ne(v0, v1).any()) == joint, algo
 
 
+def test_mappo_state_critic_reads_the_global_state(tmp_path: Path) -> None:
+    """critic_input: state gives each UAV a value of the global state (not of observations),
+    trains, resumes to the uninterrupted run's weights, and is named; IPPO ignores it."""
+    from mcec.algos.ppo_networks import StateCritic
+    from mcec.experiments.names import departures
+
+    cfg = ppo_cfg(critic_input="state")
+    tr = PPOTrainer(cfg, bssn_factory(ENV), tmp_path / "s", ENV)
+    assert isinstance(tr.critic_net, StateCritic)
+    m = ENV.scenario.num_uavs
+    s = torch.rand(4, tr.spec.state_dim)
+    v = tr.critic_net(s)
+    assert v.shape == (4, m, 1)
+    moved = s.clone()
+    moved[:, 0] += 1.0  # node 0's energy
+    assert bool(torch.ne(tr.critic_net(moved), v).all())
+    assert not torch.equal(v[:, 0], v[:, 1])  # one network per UAV
+    tr.train()
+    assert tr.updates == 4 * 2 * 2
+    resumed = resume_trainer(tmp_path / "s")  # from the last checkpoint, nothing left to play
+    assert isinstance(resumed.critic_net, StateCritic)
+    for k, w in tr.critic_net.state_dict().items():
+        assert torch.equal(w, resumed.critic_net.state_dict()[k]), k
+    assert "state critic" in departures(cfg.model_dump(mode="json"))
+    ippo = PPOTrainer(ppo_cfg("ippo", critic_input="state"), bssn_factory(ENV), tmp_path / "i",
+                      ENV)
+    assert not isinstance(ippo.critic_net, StateCritic)
+    assert "state critic" not in departures(ippo.cfg.model_dump(mode="json"))
+
+
 @pytest.mark.parametrize("field, value, name", [
     ("hover_deadzone", 0.1, "hover_deadzone"), ("n_step", 3, "experimental.n_step"),
     ("warmup_controller", "njnp", "warmup_controller")])

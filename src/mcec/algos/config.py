@@ -47,8 +47,8 @@ class TrainConfig(_Frozen):
         0, ge=0, lt=2**31, description="Seeds networks, sampling, noise and training envs."
     )
     critic_input: CriticInput = Field(
-        "joint-obs", description="Centralized critics read the joint observation O (eq. 20) or "
-        "the global state (eqs. 8-10). Ignored by iddpg."
+        "joint-obs", description="Centralized critics (maddpg, matd3, mappo) read the joint "
+        "observation O (eq. 20) or the global state (eqs. 8-10). Ignored by iddpg and ippo."
     )
     actor_lr: float = Field(1e-4, gt=0, le=1, description="alpha (Table 1).")
     critic_lr: float = Field(1e-3, gt=0, le=1, description="beta (Table 1).")
@@ -358,7 +358,7 @@ def _get(cfg: TrainConfig, dotted: str) -> Any:
     return getattr(getattr(cfg, section) if section else cfg, leaf)
 
 
-OFF_POLICY_OPTIONS = ("critic_input", "pointer_gradient", "prior_kl", "hover_deadzone",
+OFF_POLICY_OPTIONS = ("pointer_gradient", "prior_kl", "hover_deadzone",
                       "warmup_controller", "guided_envs", "hand_backward",
                       *(f"experimental.{k}" for k in ExperimentalConfig.model_fields))
 """TrainConfig fields (dotted within a section) that change the off-policy learner; mappo and

@@ -3,11 +3,11 @@
 
 Parts (TorchRL 0.14): :class:`torchrl.modules.MultiAgentMLP` for the actors (one network per UAV
 unless ``network.share_parameters``) and the critics (centralised over the joint observation for
-MAPPO, local for IPPO), a :class:`torchrl.modules.TanhNormal` policy with a learned,
-state-independent scale, :class:`torchrl.objectives.multiagent.MAPPOLoss` /
-:class:`~torchrl.objectives.multiagent.IPPOLoss` (clipped PPO with GAE and normalised
-advantages), and a :class:`torchrl.collectors.Collector` over :class:`mcec.envs.torchrl.
-BSSNTorchRLEnv`.
+MAPPO, or over the global state with ``critic_input: state``; local for IPPO), a
+:class:`torchrl.modules.TanhNormal` policy with a learned, state-independent scale,
+:class:`torchrl.objectives.multiagent.MAPPOLoss` / :class:`~torchrl.objectives.multiagent.IPPOLoss`
+(clipped PPO with GAE and normalised advantages), and a :class:`torchrl.collectors.Collector`
+over :class:`mcec.envs.torchrl.BSSNTorchRLEnv`.
 
 Rounds, as in the off-policy trainer: round k plays ``episode_steps`` batched steps from a reset
 seeded with :func:`mcec.algos.trainer.round_seed` (one episode in each of the ``num_envs`` envs,
@@ -30,7 +30,7 @@ import yaml
 from tensordict.nn import TensorDictModule
 from torch import nn
 from torchrl.collectors import Collector
-from torchrl.modules import MaskedCategorical, MultiAgentMLP, ProbabilisticActor, TanhNormal
+from torchrl.modules import MaskedCategorical, ProbabilisticActor, TanhNormal
 from torchrl.objectives.multiagent import IPPOLoss, MAPPOLoss
 
 from mcec.algos import resume
@@ -40,7 +40,7 @@ from mcec.algos.guards import TrainingDiverged, check_device
 from mcec.algos.logger import RunLogger
 from mcec.algos.loop import record_evaluation, run_rounds, validate
 from mcec.algos.policy import LearnedPolicy, TargetPolicy
-from mcec.algos.ppo_networks import ACTIVATIONS, DeterministicActor, actor_net
+from mcec.algos.ppo_networks import DeterministicActor, actor_net, critic_net
 from mcec.algos.resume import EnvFactory
 from mcec.algos.rollout import held_out_seeds
 from mcec.algos.threads import configure_threads
@@ -120,12 +120,8 @@ class PPOTrainer:
                 out_keys=[("agents", "action")], distribution_class=TanhNormal,
                 distribution_kwargs={"low": self.low, "high": self.high},
                 return_log_prob=True)
-        hidden = list(cfg.network.critic_hidden)
-        self.critic_net = MultiAgentMLP(
-            self.spec.obs_dim, 1, self.spec.num_agents, centralized=cfg.critic_scope == "joint",
-            share_params=cfg.network.share_parameters, depth=len(hidden), num_cells=hidden,
-            activation_class=ACTIVATIONS[cfg.network.activation])
-        critic = TensorDictModule(self.critic_net, in_keys=[("agents", "observation")],
+        self.critic_net, critic_key = critic_net(cfg, self.spec)
+        critic = TensorDictModule(self.critic_net, in_keys=[critic_key],
                                   out_keys=[("agents", "state_value")])
         loss_cls = MAPPOLoss if cfg.algo == "mappo" else IPPOLoss
         self.loss = loss_cls(self.policy_module, critic, clip_epsilon=cfg.ppo.clip_epsilon,

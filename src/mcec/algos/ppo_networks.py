@@ -93,6 +93,40 @@ def actor_net(cfg: TrainConfig, spec: AgentSpec, env_cfg: EnvConfig | None = Non
                                        init_value=cfg.ppo.init_log_std))
 
 
+class StateCritic(nn.Module):
+    """MAPPO's critic on the global state (``critic_input: state``): (..., state_dim) ->
+    (..., M, 1), one value per UAV, each from its own MLP (one shared with
+    ``network.share_parameters``) over the same state, eqs. (8)-(10) plus the node map and the
+    elapsed fraction (:func:`mcec.sim.observation.global_state`). Yu et al. 2022 give the
+    critic the environment state rather than the concatenated observations."""
+
+    def __init__(self, state_dim: int, num_agents: int, hidden: list[int], share: bool,
+                 activation: type[nn.Module]) -> None:
+        super().__init__()
+        self.num_agents = num_agents
+        self.mlp = MultiAgentMLP(state_dim, 1, num_agents, centralized=False, share_params=share,
+                                 depth=len(hidden), num_cells=hidden,
+                                 activation_class=activation)
+
+    def forward(self, state: torch.Tensor) -> torch.Tensor:
+        per_agent = state.unsqueeze(-2).expand(*state.shape[:-1], self.num_agents, -1)
+        return self.mlp(per_agent)
+
+
+def critic_net(cfg: TrainConfig, spec: AgentSpec) -> tuple[nn.Module, str | tuple[str, str]]:
+    """The value network and the key it reads: MAPPO's reads the joint observation (a
+    centralised :class:`~torchrl.modules.MultiAgentMLP`) or, with ``critic_input: state``, the
+    global state (:class:`StateCritic`); IPPO's reads its UAV's own observation."""
+    hidden, act = list(cfg.network.critic_hidden), ACTIVATIONS[cfg.network.activation]
+    share = cfg.network.share_parameters
+    if cfg.critic_scope == "joint" and cfg.critic_input == "state":
+        return StateCritic(spec.state_dim, spec.num_agents, hidden, share, act), "state"
+    net = MultiAgentMLP(spec.obs_dim, 1, spec.num_agents, centralized=cfg.critic_scope == "joint",
+                        share_params=share, depth=len(hidden), num_cells=hidden,
+                        activation_class=act)
+    return net, ("agents", "observation")
+
+
 class DeterministicActor(nn.Module):
     """The trained policy without its noise, behind the off-policy actors' interface:
     (M, B, obs_dim) -> (M, B, act_dim), the TanhNormal's location mapped into the action box."""

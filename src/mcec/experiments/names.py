@@ -107,7 +107,7 @@ def departures(train: Mapping[str, Any], train_env: Mapping[str, Any] | None = N
     if float(t.get("ppo.delivery_reward", 0.0)) > 0:
         tags.append("delivery reward")
     if t.get("critic_input", d.get("critic_input")) != d.get("critic_input") \
-            and train.get("algo") != "iddpg":
+            and train.get("algo") not in ("iddpg", "ippo"):  # local critics ignore it
         tags.append(f"{t['critic_input']} critic")
     if t.get("features.energy_estimate") and t.get("features.kind", "raw") != "raw":
         tags.append("energy estimate")
