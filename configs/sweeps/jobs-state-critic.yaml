@@ -1,6 +1,6 @@
 # Issue 22, the first change of approach after the budget question: MAPPO's critic on the global
 # state instead of the three UAVs' joint observation. Written, with its hypothesis and seeds,
-# before any of its runs started (2026-12-22, 15:55 UTC).
+# before any of its runs started (2026-12-22, 15:26 UTC, commit 9ee3a86).
 # Evidence behind it: jobs-requests (800 episodes) and jobs-long (2,400) trained MAPPO [job
 # actions, set, delivery reward] with critics on the joint observation, which under `requests`
 # holds only what the UAVs sensed and what nodes reported; held-out survival 78.3 % and 86.3 %

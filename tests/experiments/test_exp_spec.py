@@ -148,10 +148,11 @@ def test_identity_neutral_fields_at_their_value_keep_earlier_ids(tiny_sweep: Pat
     assert three.run_id != run.run_id and three.training_id != run.training_id
     assert run.train["experimental"]["n_step"] == 1  # the dump the identity reads is unchanged
     # The same for every listed field: at its value it leaves the id, at another it changes it.
+    # In the list's order, as the identity removes them (ppo.clone before the ppo section).
+    at = run.model_dump(mode="json")
     for path, value in IDENTITY_NEUTRAL:
         if path[0] == "train" and path[1] in MOVED:  # listed where the identity hashes it
             path = ("train", *MOVED[path[1]].split("."))
-        at = run.model_dump(mode="json")
         node = at
         for key in path[:-1]:
             node = node[key]

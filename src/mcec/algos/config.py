@@ -236,6 +236,16 @@ class TrainConfig(_Frozen):
             raise ValueError(f"algo {self.algo}: {', '.join(changed)}: options of the off-policy "
                              "trainer (maddpg, iddpg, matd3), which must stay at their "
                              "defaults here")
+        clone = self.ppo.clone
+        if clone is not None:
+            if self.action_mode == "velocity":
+                raise ValueError("ppo.clone: clones a heuristic's choices, so it needs "
+                                 "action_mode target or job")
+            from mcec.policies import registered
+
+            if clone.controller not in registered():
+                raise ValueError(f"ppo.clone.controller: unknown controller "
+                                 f"{clone.controller!r} (known {sorted(registered())})")
         return self
 
     @model_validator(mode="after")

@@ -40,6 +40,7 @@ from mcec.algos.guards import TrainingDiverged, check_device
 from mcec.algos.logger import RunLogger
 from mcec.algos.loop import record_evaluation, run_rounds, validate
 from mcec.algos.policy import LearnedPolicy, TargetPolicy
+from mcec.algos.ppo_config import CloneConfig
 from mcec.algos.ppo_networks import DeterministicActor, actor_net, critic_net
 from mcec.algos.resume import EnvFactory
 from mcec.algos.rollout import held_out_seeds
@@ -137,6 +138,9 @@ class PPOTrainer:
                                    auto_register_policy_transforms=False)
         self.episodes = self.env_steps = self.rounds = self.updates = 0
         self.wall_s = 0.0
+        self.cloned: dict[str, float] = {}
+        if cfg.ppo.clone is not None and _resume_episode is None:
+            self.cloned = self._clone(cfg.ppo.clone)
         self.last_eval: dict[str, float] = {}
         self.last_eval_episode = self.last_save_episode = -1
         self.best_score: tuple[float, ...] | None = None
@@ -145,7 +149,25 @@ class PPOTrainer:
             self.run_dir.mkdir(parents=True, exist_ok=True)
             (self.run_dir / "config.yaml").write_text(yaml.safe_dump(self._config(),
                                                                      sort_keys=False))
+            if self.cloned:
+                (self.run_dir / "clone.json").write_text(json.dumps(self.cloned, indent=2) + "\n")
         self.logger = RunLogger(self.run_dir, cfg.tensorboard, _resume_episode)
+
+    def _clone(self, clone: CloneConfig) -> dict[str, float]:
+        """Fit the policy to the heuristic's decisions (:mod:`mcec.algos.clone`) on
+        demonstration rounds seeded just below the training rounds' first block."""
+        from mcec.algos import clone as bc
+
+        if self.env_cfg is None:
+            raise ValueError("ppo.clone needs the BSSN env (a heuristic to play it)")
+        b = self.cfg.num_envs
+        seeds = [round_seed(self.cfg.seed, -1 - r, b) for r in range(clone.rounds)]
+        demos = bc.collect(clone, self.env_cfg, b, seeds, jobs=self.cfg.action_mode == "job")
+        seed = int(np.random.SeedSequence([self.cfg.seed, 1]).generate_state(1, np.uint32)[0])
+        stats = bc.fit(self.net, demos, clone, seed)
+        stats.update({f"teacher_{k}": v for k, v in demos.teacher.items()
+                      if k in ("survival_rate", "avg_residual_energy_j", "episode_reward")})
+        return stats
 
     def _config(self) -> dict[str, Any]:
         return {"train": self.cfg.model_dump(mode="json"),
@@ -211,11 +233,14 @@ class PPOTrainer:
             flat = flat[(mask.sum(-1) > 1).any(-1)]
         sums = {k: 0.0 for k in STAT_KEYS}
         n = 0
+        # A cloned start: the first rounds fit the value network alone (ppo.clone.critic_rounds).
+        critic_only = cfg.ppo.clone.critic_rounds if cfg.ppo.clone is not None else 0
         for _ in range(cfg.ppo.epochs):
             perm = torch.randperm(flat.shape[0], generator=self.gen)
             for idx in perm.chunk(cfg.ppo.minibatches):
                 out = self.loss(flat[idx])
-                total = out["loss_objective"] + out["loss_critic"] + out["loss_entropy"]
+                total = (out["loss_critic"] if self.rounds < critic_only
+                         else out["loss_objective"] + out["loss_critic"] + out["loss_entropy"])
                 if not torch.isfinite(total):
                     raise self._diverged("the PPO losses are")
                 self.optim.zero_grad(set_to_none=True)

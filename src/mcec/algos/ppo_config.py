@@ -27,6 +27,31 @@ def require_torchrl(what: str) -> None:
                           "install 'mcec[torchrl]'")
 
 
+class CloneConfig(BaseModel):
+    """A start by behaviour cloning of a heuristic (:mod:`mcec.algos.clone`; beyond the paper,
+    named "cloned from NAME"): before PPO's first round the policy is fitted to the decisions of
+    ``controller`` with ``params``, played on training seeds of the training map. Target and
+    job actions only."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid", allow_inf_nan=False,
+                              validate_default=True, strict=True)
+
+    controller: str = Field(min_length=1, description="A registered target heuristic "
+                            "(mcec.policies: edf, njnp, two-layer, ...).")
+    params: dict[str, float | int | bool] = Field(
+        default_factory=dict, description="Its parameters, e.g. the ones mcec tune chose "
+        "(configs/tuned/*.yaml).")
+    rounds: int = Field(4, ge=1, le=1000, description="Demonstration rounds: one episode in "
+                        "each of num_envs envs per round, on training seeds disjoint from the "
+                        "training rounds'.")
+    epochs: int = Field(20, ge=1, le=1000, description="Passes over the demonstrations.")
+    lr: float = Field(1e-3, gt=0, le=1, description="Adam step size of the cloning.")
+    batch_size: int = Field(1024, ge=1, description="Examples per cloning minibatch.")
+    critic_rounds: int = Field(
+        0, ge=0, description="PPO's first rounds update only the critic, so that the cloned "
+        "policy is not moved by the advantages of an untrained value network.")
+
+
 class PPOConfig(BaseModel):
     """Clipped PPO (Schulman et al. 2017) with GAE, as MAPPO (centralised critic) or IPPO."""
 
@@ -66,3 +91,6 @@ class PPOConfig(BaseModel):
         "categorical policy still spread over many nodes has a mode that is not the policy: "
         "every UAV of a nearly uniform one makes the same choice."
     )
+    clone: CloneConfig | None = Field(
+        None, description="Start by behaviour cloning of a heuristic (CloneConfig); None: the "
+        "untrained start.")

@@ -106,6 +106,8 @@ def departures(train: Mapping[str, Any], train_env: Mapping[str, Any] | None = N
         tags.append("shaping")
     if float(t.get("ppo.delivery_reward", 0.0)) > 0:
         tags.append("delivery reward")
+    if t.get("ppo.clone.controller"):
+        tags.append(f"cloned from {t['ppo.clone.controller']}")
     if t.get("critic_input", d.get("critic_input")) != d.get("critic_input") \
             and train.get("algo") not in ("iddpg", "ippo"):  # local critics ignore it
         tags.append(f"{t['critic_input']} critic")

@@ -183,6 +183,7 @@ IDENTITY_NEUTRAL: tuple[tuple[tuple[str, ...], Any], ...] = (
     (("train", "features", "energy_estimate"), False),
     (("train", "network", "set_actor"), "shared"),
     (("train", "action_mode"), "velocity"),
+    (("train", "ppo", "clone"), None),
     (("train", "ppo"), {"lr": 5e-4, "clip_epsilon": 0.2, "gae_lambda": 0.95, "epochs": 10,
                         "minibatches": 4, "entropy_coef": 0.01, "critic_coef": 1.0,
                         "init_log_std": 0.0, "delivery_reward": 0.0,
@@ -197,8 +198,9 @@ run identity, so adding it keeps the earlier folders valid; any other value is a
 List a field here only once a run with it at that value has been checked bit for bit against
 the code before it (weights, optimizer, buffer and RNG states of a 3-episode set-network
 training, docs/reproduce.md). ``train.ppo`` (``delivery_reward``, ``eval_choice`` and ``job_level``
-added later that day) and ``train.action_mode`` (2026-12-22) are read by mappo and ippo only: the
-off-policy trainer never reads them."""
+added later that day, ``clone`` on 2026-12-22; listed first, so that a ppo section at its
+defaults is still left out) and ``train.action_mode`` (2026-12-22) are read by mappo and ippo
+only: the off-policy trainer never reads them."""
 
 
 def _identity(data: dict[str, Any]) -> str:
