@@ -1,7 +1,7 @@
 # Issue 22, the second change of approach: MAPPO started by behaviour cloning of the strongest
 # tuned heuristic, tuned Two-Layer, then trained by PPO; compared against Two-Layer itself, as
 # the issue's rules ask of a cloned start. Written, with its hypothesis and seeds, before any of
-# its runs started (2026-12-22, 16:00 UTC; the commit that adds this file is the record).
+# its runs started (2026-12-22, 15:58 UTC, commit e73f7e4).
 # Evidence behind the configuration (exploratory, training seed 0, not committed): tuned
 # Two-Layer on stressed under requests charges a node from below 0.5 E_cap to 0.55 E_cap in 3-5
 # slots, so it makes about 460 node decisions per episode and never waits (no stay choices in

@@ -11,6 +11,7 @@ from mcec.algos import NetworkConfig, TrainConfig
 from mcec.algos.buffer import Batch
 from mcec.algos.features import SET_NODE_FEATURES, NodeFeatures, preimage_rows
 from mcec.algos.learner import Learner
+from mcec.algos.objectives import ExpectedPointer, PriorKL
 from mcec.algos.set_networks import SetActor, SetCritic
 from mcec.bench.train import played_buffer
 from mcec.config import EnvConfig
@@ -91,14 +92,15 @@ def test_expected_update_raises_the_expected_value_under_a_fixed_critic(algo: st
                       network=POINTER, pointer_gradient="expected", actor_lr=3e-3,
                       action_reg=0.0, grad_clip_norm=None)
     learner = _learner(cfg, env_cfg)
+    assert isinstance(learner.objective, ExpectedPointer)
     batch = played_buffer(BSSNVecEnv(env_cfg, 4), 16).sample(32, learner.gen)
     with torch.no_grad():
-        q0 = learner._expected_q(batch)[0]
+        q0 = learner.objective.values(learner, batch)[0]
     a0 = {k: v.clone() for k, v in learner.actor.state_dict().items()}
     for _ in range(5):
         learner._actor_step(batch)
     with torch.no_grad():
-        q1 = learner._expected_q(batch)[0]
+        q1 = learner.objective.values(learner, batch)[0]
     # the critic did not move, so the actor's steps must have raised sum_i w_i Q_i for every agent
     assert torch.all(q1.mean(dim=-1) > q0.mean(dim=-1))
     changed = {k for k, v in learner.actor.state_dict().items() if not torch.equal(a0[k], v)}
@@ -112,7 +114,7 @@ def test_expected_value_is_the_softmax_mean_of_the_candidates_values() -> None:
     learner = _learner(cfg, env_cfg)
     batch = played_buffer(BSSNVecEnv(env_cfg, 4), 4).sample(8, learner.gen)
     with torch.no_grad():
-        q = learner._expected_q(batch)[0]
+        q = learner.objective.values(learner, batch)[0]
         _, _, logits, cand = learner.actor.candidates(batch.obs)
         w = torch.softmax(logits, dim=-1)
         values = []
@@ -146,7 +148,7 @@ def test_conservative_term_is_logsumexp_over_live_nodes_minus_the_buffer_value()
     learner, batch = _cql_learner(1.0)
     with torch.no_grad():
         q = learner.critic(*learner.critic_input(batch.obs, batch.actions, None))  # (K, M, W)
-        got = learner._conservative(batch, q)
+        got = learner.critic_terms[0](learner, batch, q)
         _, nodes, _ = learner.actor.features.set_view(batch.obs)
         expect = torch.zeros(())
         for j in range(3):
@@ -170,7 +172,7 @@ def test_conservative_step_lowers_the_other_nodes_values_against_the_buffers() -
     def gap() -> float:
         with torch.no_grad():
             q = learner.critic(*learner.critic_input(batch.obs, batch.actions, None))
-            return float(learner._conservative(batch, q))
+            return float(learner.critic_terms[0](learner, batch, q))
 
     before = gap()
     for _ in range(20):
@@ -230,7 +232,7 @@ def test_prior_kl_is_zero_at_the_start_and_anchors_the_pointer(gradient: str) ->
 
     def learner_kl(lr: Learner) -> torch.Tensor:
         with torch.no_grad():
-            return lr.prior_kl(batch.obs, lr.actor.candidates(batch.obs)[2])
+            return PriorKL.divergence(lr, batch.obs, lr.actor.candidates(batch.obs)[2])
 
     assert float(learner_kl(anchored).abs().max()) < 1e-6
     stats: dict[str, torch.Tensor] = {}

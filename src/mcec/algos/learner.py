@@ -7,6 +7,9 @@ One implementation; the variants are parameters of :class:`~mcec.algos.config.Tr
 - ``iddpg``: the same update with local critics Q_j(o_j, a_j) (eqs. 17-19 per UAV).
 - ``matd3``: twin critics (the target takes their minimum), target policy smoothing clipped to
   the action bounds, and actor and target updates every ``policy_delay`` critic updates.
+
+The loss variants (the pointer's gradient, the prior anchor, the conservative critic penalty)
+are objects of :mod:`mcec.algos.objectives`, chosen at construction.
 """
 
 from __future__ import annotations
@@ -28,7 +31,7 @@ from mcec.algos.features import NodeFeatures
 from mcec.algos.flat import FlatNet, fused_adam_applies
 from mcec.algos.models import AnyActor, make_actor, make_critic
 from mcec.algos.networks import Actor, Critic
-from mcec.algos.set_networks import SetActor, SetCritic, node_commands
+from mcec.algos.objectives import ActorObjective, actor_objective, actor_terms, critic_terms
 from mcec.algos.vecenv import AgentSpec
 
 
@@ -118,6 +121,8 @@ class Learner:
         self.actor_opt = torch.optim.Adam(self.actor.parameters(), lr=cfg.actor_lr, fused=True)
         self.critic_opt = torch.optim.Adam(self.critic.parameters(), lr=cfg.critic_lr, fused=True)
         self.num_updates = 0
+        self.objective = actor_objective(cfg)
+        self.actor_terms, self.critic_terms = actor_terms(cfg), critic_terms(cfg)
         self._eye = torch.eye(m, dtype=torch.bool, device=self.device)
         self.by_hand = cfg.hand_backward and self.hand_backward_applies()
         self._flats: dict[str, FlatNet] = {}  # mcec.algos.flat buffers of the hand update
@@ -150,8 +155,8 @@ class Learner:
         return (isinstance(actor, Actor) and actor.head == "mlp" and not actor.mlp.shared
                 and len(actor.mlp.net.layers) > 0
                 and isinstance(critic, Critic) and not critic.mlp.shared
-                and cfg.network.activation in backprop.BACKWARD and cfg.experimental.cql_alpha == 0
-                and cfg.prior_kl == 0 and cfg.pointer_gradient == "deterministic")
+                and cfg.network.activation in backprop.BACKWARD and not self.critic_terms
+                and not self.actor_terms and type(self.objective) is ActorObjective)
 
     # ------------------------------------------------------------------ critic inputs
     def _joint(self, x: Tensor) -> Tensor:
@@ -213,7 +218,7 @@ class Learner:
             self._release_flats()
         z = self.td_target(batch, hand)
         inputs = self.critic_input(batch.obs, batch.actions, batch.state)
-        cql = None
+        terms: dict[str, Tensor] = {}
         if hand:
             assert isinstance(self.critic, Critic)
             with torch.no_grad():
@@ -223,16 +228,15 @@ class Learner:
             # Eq. 21 per agent and head, summed: sum over heads, agents and the batch of
             # squared errors, over W (one fused kernel forward and backward)
             critic_loss = nn.functional.mse_loss(q, z.expand_as(q), reduction="sum") / q.shape[-1]
-            if cfg.experimental.cql_alpha > 0:
-                cql = self._conservative(batch, q)
-                critic_loss = critic_loss + cfg.experimental.cql_alpha * cql
+            for term in self.critic_terms:
+                value = term(self, batch, q)
+                critic_loss = critic_loss + term.weight * value
+                terms[term.stat] = value.detach() / (q.shape[0] * q.shape[1])
             _drop_grads(self._params(self.critic))
             critic_loss.backward()
         self._step(self.critic, self.critic_opt, flats)
         out = {"critic_loss": critic_loss.detach() / q.shape[1], "q": q[0].detach().mean(),
-               "q_target": z.mean()}
-        if cql is not None:
-            out["cql_gap"] = cql.detach() / (q.shape[0] * q.shape[1])
+               "q_target": z.mean(), **terms}
         self.num_updates += 1
         if self.num_updates <= cfg.experimental.critic_warmup_updates:
             self.soft_update(actors=False, flats=flats)
@@ -326,31 +330,20 @@ class Learner:
         critic_params = self._params(self.critic)
         for p in critic_params:  # the actor loss must not build critic weight grads
             p.requires_grad_(False)
-        logits = None
-        if cfg.pointer_gradient == "expected":
-            q_pi, mu, pre, logits = self._expected_q(batch)
-        else:
-            if cfg.prior_kl > 0:
-                assert isinstance(self.actor, SetActor)
-                mu, pre, logits, _ = self.actor.candidates(batch.obs)
-            else:
-                mu, pre = self.actor.act_and_pre(batch.obs)
-            q_pi = self._actor_values(batch, mu)
+        q_pi, mu, pre, logits = self.objective.values(self, batch)
         # Eq. 24: ascend Q_j along a_{u_j} = mu_j(o_j)
         loss = backprop.actor_loss(q_pi, mu, pre, batch.actions, cfg.action_reg,
                                    cfg.experimental.bc_alpha)[0]
-        kl = None
-        if cfg.prior_kl > 0:
-            assert logits is not None
-            kl = self.prior_kl(batch.obs, logits)  # (M,)
-            loss = loss + cfg.prior_kl * kl.sum()
+        for term in self.actor_terms:
+            value = term(self, batch, logits)  # (M,)
+            loss = loss + term.weight * value.sum()
+            if stats is not None:
+                stats[term.stat] = value.detach().mean()
         _drop_grads(self._params(self.actor))
         loss.backward()
         self._step(self.actor, self.actor_opt, None)
         for p in critic_params:
             p.requires_grad_(True)
-        if kl is not None and stats is not None:
-            stats["prior_kl"] = kl.detach().mean()
         return loss.detach() / q_pi.shape[0]
 
     def _actor_values(self, batch: Batch, mu: Tensor) -> Tensor:
@@ -360,43 +353,6 @@ class Learner:
             x, a = self.critic_input(batch.obs, batch.actions, batch.state)
             return critic.own_action_values(x, a, mu - batch.actions)[0]
         return critic(*self.actor_critic_input(batch.obs, batch.actions, mu, batch.state))[0]
-
-    def prior_kl(self, obs: Tensor, logits: Tensor) -> Tensor:
-        """``prior_kl``'s divergence per agent (M,): the batch mean of KL(pi || pi_0) between
-        the pointer's softmax over the nodes, ``logits`` (M, W, N) as
-        :meth:`SetActor.candidates` scales them, and the frozen initial actor's on ``obs``."""
-        assert isinstance(self.actor_ref, SetActor)
-        with torch.no_grad():
-            ref = torch.log_softmax(self.actor_ref.candidates(obs)[2], dim=-1)
-        logp = torch.log_softmax(logits, dim=-1)
-        return (logp.exp() * (logp - ref)).sum(dim=-1).mean(dim=-1)
-
-    def _conservative(self, batch: Batch, q: Tensor) -> Tensor:
-        """``cql_alpha``'s term, summed over heads and agents: mean over the batch of
-        logsumexp_i Q_j(o, c_i, a_-j) over the live nodes' commands c_i, minus Q_j(o, a), with
-        ``q`` (K, M, W) the values of the buffer's actions."""
-        assert isinstance(self.actor, SetActor) and isinstance(self.critic, SetCritic)
-        reach, dead = node_commands(self.actor.features.set_view(batch.obs)[1], self.actor.hover)
-        rest = batch.actions[..., None, 2:].expand(-1, -1, reach.shape[2], -1)
-        cand = torch.cat([reach, rest], dim=-1)  # (M, W, N, A)
-        x, mixed = self.actor_critic_input(batch.obs, batch.actions, batch.actions, batch.state)
-        qc = self.critic(x, mixed, own_candidates=cand)  # (K, M, W, N)
-        lse = torch.logsumexp(qc.masked_fill(dead, float("-inf")), dim=-1)
-        live = ~dead.all(dim=-1)  # a network with every node dead has no choice to penalise
-        return torch.where(live, lse - q, torch.zeros_like(q)).mean(dim=-1).sum()
-
-    def _expected_q(self, batch: Batch) -> tuple[Tensor, Tensor, Tensor, Tensor]:
-        """``pointer_gradient: expected``: sum_i softmax_i Q_j(o, c_i, a_-j) over the commands
-        c_i toward every node (M, W), with the actions and pre-activations (M, W, .) and the
-        pointer's scaled logits (M, W, N). The
-        gradient reaches the logits through the softmax (w_i (Q_i - sum_k w_k Q_k), the values
-        of the actual moves) and the tanh components through every c_i."""
-        assert isinstance(self.actor, SetActor) and isinstance(self.critic, SetCritic)
-        mu, pre, logits, cand = self.actor.candidates(batch.obs)
-        w = torch.softmax(logits, dim=-1)
-        x, mixed = self.actor_critic_input(batch.obs, batch.actions, mu.detach(), batch.state)
-        q = self.critic(x, mixed, own_candidates=cand)[0]  # (M, W, N)
-        return (w * q).sum(dim=-1), mu, pre, logits
 
     @torch.no_grad()
     def soft_update(self, actors: bool = True, flats: dict[str, FlatNet] | None = None) -> None:
