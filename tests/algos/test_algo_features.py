@@ -116,6 +116,15 @@ def test_node_features_hand_computed(frame: str) -> None:
     np.testing.assert_allclose(out, expect, rtol=1e-5, atol=1e-6)
 
 
+def test_reach_is_the_fastest_uavs_hop_under_per_uav_speeds() -> None:
+    """With uav.speeds_mps the features scale distances by the fastest UAV's hop, as they take
+    the largest per-UAV radius, not by uav.max_speed_mps (no UAV's speed then)."""
+    per_l = _cfg().scenario.slot_s / _cfg().scenario.area_size_m  # reach is in units of L
+    assert NodeFeatures.for_env(_cfg(), 0, 1).reach == pytest.approx(15.0 * per_l)
+    mixed = _cfg(**{"uav.speeds_mps": [5.0, 12.0], "uav.max_speed_mps": 15.0})
+    assert NodeFeatures.for_env(mixed, 0, 1).reach == pytest.approx(12.0 * per_l)
+
+
 def test_never_sensed_nodes_rank_neediest_and_batches_match_single_rows() -> None:
     cfg = _cfg()
     feats = NodeFeatures.for_env(cfg, k_nearest=1, k_neediest=1)

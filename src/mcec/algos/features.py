@@ -173,10 +173,12 @@ class NodeFeatures(nn.Module):
         consumption range, as :meth:`mcec.sim.information.Knowledge.view` estimates."""
         from mcec.sim.observation import observation_layout
 
-        reach = env_cfg.uav.max_speed_mps * env_cfg.scenario.slot_s
+        # Per-UAV speeds and radii (uav.speeds_mps, charging.radii_m): the features do not know
+        # the agent, so the largest of each (the fastest UAV's hop; a UAV with a smaller radius
+        # sees a node as in range a little early). uav.max_speed_mps is not a UAV's speed when
+        # speeds_mps is set.
+        reach = max(env_cfg.uav_speeds) * env_cfg.scenario.slot_s
         ch = env_cfg.charging
-        # Per-UAV radii: the features do not know the agent, so the largest (a UAV with a
-        # smaller one sees a node as in range a little early).
         radius = max(ch.radii_m) if ch.radii_m else ch.radius_m
         drain = 0.0
         if energy_estimate:  # J per slot -> E_cap per unit of age (slots / T)
