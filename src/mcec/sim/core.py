@@ -24,8 +24,8 @@ from mcec.sim.observation import (
     observe,
     sense,
     state_dim,
-    z_scale,
 )
+from mcec.sim.params import derive, kernel_vectors
 from mcec.sim.power import charging_power
 from mcec.sim.reward import rewards
 from mcec.sim.rng import counter_innovation, counter_uniform
@@ -138,29 +138,18 @@ class BatchedCore:
         self.cfg = cfg
         self.num_envs = num_envs
         self.backend = resolve_backend(backend)
-        sc, uc, cc = cfg.scenario, cfg.uav, cfg.charging
+        sc = cfg.scenario
         self.n, self.m = sc.num_nodes, sc.num_uavs
         self.obs_dim = observation_dim(cfg)
         self.state_dim = state_dim(cfg)
         self._memory_m = 1 if cfg.observation.share_memory else self.m
-        self._fixed_alt = uc.altitude_mode == "fixed"
-        self._z_lo = uc.altitude_m if self._fixed_alt else uc.min_altitude_m
-        self._z_hi = uc.altitude_m if self._fixed_alt else uc.max_altitude_m
-        self._gain = cc.gain(cfg.hover_reference_distance_m)
-        self._depots = np.array(cfg.depot_positions, dtype=np.float64).reshape(-1, 2)  # (K, 2)
-        self._swap_slots = max(1, math.ceil(cfg.depots.swap_time_s / sc.slot_s - 1e-9))
-        self._vmax = np.array(cfg.uav_speeds)  # (M,)
-        self._hover_speed = cc.hover_speed_fraction * self._vmax  # (M,)
-        self._radius = np.array(cfg.charging_radii)  # (M,)
-        self._needy_j = cfg.information.request_threshold * cfg.nodes.capacitor_j
-        # Per UAV: V_max, hover speed, charging radius (the kernel's view of the three).
-        self._uav_params = np.ascontiguousarray(
-            np.stack([self._vmax, self._hover_speed, self._radius], axis=1))
-        self._prop = dict(
-            p0_w=uc.blade_profile_power_w, pi_w=uc.induced_power_w, tip_speed_mps=uc.tip_speed,
-            v0_mps=uc.induced_velocity_mps, d0=uc.fuselage_drag_ratio, rho=uc.air_density,
-            s=uc.rotor_solidity, area_m2=uc.rotor_disc_area_m2,
-        )
+        self.params = derive(cfg)  # derived once: the reference step, the shield, the kernel
+        d = self.params
+        self._fixed_alt, self._z_lo, self._z_hi = d.fixed_altitude, d.z_lo, d.z_hi
+        self._gain, self._depots, self._swap_slots = d.gain, d.depots, d.swap_slots
+        self._vmax, self._hover_speed, self._radius = d.vmax, d.hover_speed, d.radius
+        self._needy_j, self._prop = d.needy_j, d.prop
+        self._uav_params = d.uav_params
         self._fixed_layout = (
             np.random.default_rng(sc.layout_seed).uniform(0.0, sc.area_size_m, size=(self.n, 2))
             if sc.layout == "fixed" else None
@@ -170,7 +159,7 @@ class BatchedCore:
         self._rows = np.arange(num_envs)[:, None]
         self._cols = np.arange(self.m)[None, :]
         self._rngs = [np.random.default_rng() for _ in range(num_envs)]  # until seed() is called
-        self._params, self._flags = self._kernel_params()
+        self._params, self._flags = kernel_vectors(cfg, self.params)
         self.knowledge = Knowledge(cfg, num_envs)
         self._acc_sum = np.zeros((num_envs, len(_ACC_KEYS)))
         self._acc_min = np.full(num_envs, np.inf)
@@ -243,67 +232,6 @@ class BatchedCore:
         self._acc_min[mask] = np.inf
         self._first_death[mask] = -1
 
-    def _kernel_params(self) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
-        cfg = self.cfg
-        sc, nc, cc, uc, rc, oc = (cfg.scenario, cfg.nodes, cfg.charging, cfg.uav, cfg.reward,
-                                  cfg.observation)
-        p = np.zeros(kernel.NUM_PARAMS)
-        decay = np.exp(-sc.slot_s / nc.consumption_reversion_s)  # as physics.consumption_step
-        p[[kernel.P_DT, kernel.P_AREA, kernel.P_ZLO, kernel.P_ZHI]] = (
-            sc.slot_s, sc.area_size_m, self._z_lo, self._z_hi)
-        p[[kernel.P_GAIN, kernel.P_PT, kernel.P_DELTA]] = (
-            self._gain, cc.transmit_power_w, cc.delta_m)
-        p[[kernel.P_ALPHA, kernel.P_CAP, kernel.P_P0, kernel.P_PI, kernel.P_UTIP]] = (
-            cc.path_loss_exponent, nc.capacitor_j, uc.blade_profile_power_w, uc.induced_power_w,
-            uc.tip_speed)
-        p[kernel.P_V0] = uc.induced_velocity_mps
-        p[kernel.P_PARASITE] = (  # same left-to-right product as physics.propulsion_power
-            0.5 * uc.fuselage_drag_ratio * uc.air_density * uc.rotor_solidity
-            * uc.rotor_disc_area_m2
-        )
-        p[[kernel.P_DSAFE, kernel.P_SENSE, kernel.P_DECAY, kernel.P_STEPSTD]] = (
-            uc.safe_distance_m, oc.sensing_radius_m, decay,
-            nc.consumption_std_w * np.sqrt(1.0 - decay * decay))
-        p[[kernel.P_CMIN, kernel.P_CMAX, kernel.P_WAVG, kernel.P_LAMBDA, kernel.P_C]] = (
-            nc.consumption_min_w, nc.consumption_max_w, rc.avg_weight, rc.death_penalty,
-            rc.collision_penalty)
-        p[[kernel.P_INV_L, kernel.P_INV_Z, kernel.P_INV_BATT, kernel.P_INV_T]] = (
-            1.0 / sc.area_size_m, 1.0 / z_scale(cfg), 1.0 / uc.battery_j, 1.0 / sc.episode_steps)
-        p[kernel.P_RATE_KBPS] = nc.data_rate_kbps
-        p[kernel.P_NEEDY] = cfg.information.request_threshold * nc.capacitor_j
-        dc = cfg.depots
-        p[[kernel.P_DEPOT_W, kernel.P_DOCK_R, kernel.P_SWAP_SLOTS, kernel.P_BATT]] = (
-            dc.recharge_power_w, dc.radius_m, self._swap_slots, uc.battery_j)
-        p[[kernel.P_BURST_X, kernel.P_BURST_ON, kernel.P_BURST_OFF]] = (
-            nc.burst_factor, nc.burst_start_prob, 1.0 / nc.burst_mean_slots)
-        p[[kernel.P_WMIN, kernel.P_WFAIR, kernel.P_WTP, kernel.P_WLIFE]] = (
-            rc.min_weight, rc.fairness_weight, rc.throughput_weight, rc.lifetime_weight)
-        flags = np.zeros(kernel.NUM_FLAGS, dtype=np.int64)
-        flags[kernel.I_FIXED_ALT] = self._fixed_alt
-        flags[kernel.I_REVIVE] = nc.revive_on_charge
-        flags[kernel.I_PROCESS] = kernel.PROCESS_CODE[nc.consumption_process]
-        flags[kernel.I_DEATH_EVENT] = rc.death_mode == "event"
-        flags[kernel.I_GLOBAL] = oc.global_nodes
-        flags[kernel.I_SHARED] = oc.share_memory
-        flags[kernel.I_RELATIVE] = oc.node_frame == "relative"
-        flags[kernel.I_TEAMMATES] = oc.see_teammates and self.m > 1
-        flags[kernel.I_AVG_DELTA] = rc.avg_mode == "delta"
-        flags[kernel.I_SWAP] = cfg.depots.mode == "swap"
-        flags[kernel.I_MOBILE] = nc.mobility == "random_waypoint"
-        flags[kernel.I_CHANNEL] = (0 if cc.channel == "free_space" else
-                                   1 if cc.channel_draw == "expected" else 2)
-        flags[kernel.I_RAYLEIGH] = cc.fading == "rayleigh"
-        flags[kernel.I_LOGISTIC] = cc.harvester == "logistic"
-        if cc.channel != "free_space":
-            ca, cb, eta_los, eta_nlos = physics.CHANNELS[cc.channel]
-            p[[kernel.P_CH_A, kernel.P_CH_B, kernel.P_G_LOS, kernel.P_G_NLOS]] = (
-                ca, cb, 10.0 ** (-eta_los / 10.0), 10.0 ** (-eta_nlos / 10.0))
-        p[[kernel.P_JITTER, kernel.P_HM, kernel.P_HA, kernel.P_HB]] = (
-            cc.hover_jitter_m, cc.harvest_saturation_w, cc.harvest_slope_per_w,
-            cc.harvest_midpoint_w)
-        p[[kernel.P_VNODE_MIN, kernel.P_VNODE_MAX]] = (nc.speed_min_mps, nc.speed_max_mps)
-        return p, flags
-
     # ----------------------------------------------------------------------------- step
     def step(self, actions: NDArray[np.float64]) -> StepResult:
         """Advance every environment by one slot of ``scenario.slot_s`` seconds (see
@@ -342,8 +270,7 @@ class BatchedCore:
     def shield(self, actions: NDArray[np.float64]
                ) -> tuple[NDArray[np.float64], NDArray[np.bool_], NDArray[np.int64]]:
         """The safety filter on normalized actions (:func:`mcec.sim.safety.shield`)."""
-        return safety.shield(self.state, self.cfg, actions, self._vmax, self._hover_speed,
-                             self._depots, self._fixed_alt, self._z_lo, self._z_hi)
+        return safety.shield(self.state, self.cfg, actions, self.params)
 
     def step_reference(
         self, actions: NDArray[np.float64],

@@ -27,7 +27,7 @@ try:
 except ImportError:  # pragma: no cover - exercised only where numba is missing
     AVAILABLE = False
 
-# Indices into the float parameter vector (see BatchedCore._kernel_params). V_max, the hover
+# Indices into the float parameter vector (filled by mcec.sim.params.PARAM_TABLE). V_max, the hover
 # speed and the charging radius are per UAV: columns 0, 1, 2 of the (M, 3) ``uav_params`` array.
 (P_DT, P_AREA, P_ZLO, P_ZHI, P_GAIN, P_PT, P_DELTA, P_ALPHA, P_CAP,
  P_P0, P_PI, P_UTIP, P_V0, P_PARASITE, P_DSAFE, P_SENSE, P_DECAY, P_STEPSTD, P_CMIN, P_CMAX,

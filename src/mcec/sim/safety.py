@@ -7,6 +7,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from mcec.config.schema import EnvConfig
+from mcec.sim.params import ModelParams
 from mcec.sim.physics import Bool, F, commanded_velocity, move, nearest_depot
 from mcec.sim.state import EnvState
 
@@ -87,17 +88,18 @@ def safety_filter(pos: F, vel: F, active: Bool, d_safe: float, margin: float, dt
     return np.where(changed[..., None], new, vel), changed, infeasible
 
 
-def shield(s: EnvState, cfg: EnvConfig, actions: NDArray[np.float64], vmax: NDArray[np.float64],
-       hover_speed: NDArray[np.float64], depots: NDArray[np.float64], fixed_alt: bool,
-       z_lo: float, z_hi: float
-       ) -> tuple[NDArray[np.float64], NDArray[np.bool_], NDArray[np.int64]]:
+def shield(s: EnvState, cfg: EnvConfig, actions: NDArray[np.float64], params: ModelParams
+           ) -> tuple[NDArray[np.float64], NDArray[np.bool_], NDArray[np.int64]]:
     """The safety filter (``safety.filter``, :func:`safety_filter`) applied to
-    normalized actions: (filtered actions (B, M, 3), changed (B, M), infeasible pairs (B,)).
+    normalized actions: (filtered actions (B, M, 3), changed (B, M), infeasible pairs (B,));
+    ``params``: :func:`mcec.sim.params.derive` of ``cfg``.
 
     The shield protects airborne UAVs; one whose command docks it (hovering within a depot's
     radius at the end of the slot) is exempt, as docked UAVs use separate pads.
     """
     uc = cfg.uav
+    vmax, hover_speed, depots = params.vmax, params.hover_speed, params.depots
+    fixed_alt, z_lo, z_hi = params.fixed_altitude, params.z_lo, params.z_hi
     flying = s.battery > 0.0
     a = np.maximum(np.minimum(actions, 1.0), -1.0)
     vel = commanded_velocity(a, vmax, fixed_alt) * flying[..., None]
