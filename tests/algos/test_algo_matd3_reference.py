@@ -54,7 +54,7 @@ class LoopMATD3:
                 loss.backward()
                 nn.utils.clip_grad_norm_(self.critics[k][j].parameters(), c.grad_clip_norm)
                 self.c_opt[k][j].step()
-        if self.n % c.policy_delay:
+        if self.n % c.matd3.policy_delay:
             return
         for j in range(m):
             mixed = [self.actors[j](obs[j]) if k == j else acts[k] for k in range(m)]

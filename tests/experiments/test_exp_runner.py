@@ -111,3 +111,34 @@ def test_failed_run_is_reported_and_the_others_complete(
 
 
 
+
+
+def test_pretrained_runs_play_committed_archives(write_sweep: Any, tmp_path: Path) -> None:
+    """pretrained: a method played from a training folder as `mcec archive` commits it
+    (metrics.csv gzipped, one checkpoint) is evaluated and marked done, with its curve."""
+    from mcec.experiments.archive import archive
+
+    first = write_sweep("first", methods=["maddpg"], seeds=[0])
+    out = tmp_path / "first-out"
+    assert main(["sweep", str(first), "--out", str(out), "--backend", "serial"]) == 0
+    archive(out, tmp_path / "results" / "first")
+    folder = next((tmp_path / "results" / "first" / "runs").glob("maddpg-s0-*"))
+    assert (folder / "train" / "metrics.csv.gz").is_file()
+    assert not (folder / "train" / "metrics.csv").exists()
+    again = write_sweep("again", methods=["kept", "njnp"], seeds=[0],
+                        pretrained={"kept": [str(folder)]})
+    out2 = tmp_path / "again-out"
+    assert main(["sweep", str(again), "--out", str(out2), "--backend", "serial"]) == 0
+    kept = next((out2 / "runs").glob("kept-s0-*"))
+    assert (kept / "done").is_file() and (kept / "eval" / "episodes.csv").is_file()
+    # the same archive in another checkout is the same run: the identity is not the path
+    import shutil
+
+    from mcec.experiments import expand, load_sweep
+
+    moved = tmp_path / "elsewhere" / folder.name
+    shutil.copytree(folder, moved)
+    there = write_sweep("there", methods=["kept", "njnp"], seeds=[0],
+                        pretrained={"kept": [str(moved)]})
+    ids = {r.run.run_id for r in expand(*load_sweep(there)) if r.run.method == "kept"}
+    assert ids == {kept.name}

@@ -13,6 +13,7 @@ import yaml
 
 from mcec.cli import main
 from mcec.config import ConfigError
+from mcec.config.legacy import MOVED
 from mcec.experiments import load_results
 from mcec.experiments.expand import expand, load_sweep
 from mcec.experiments.runner import schedule
@@ -46,7 +47,11 @@ def test_runs_that_differ_only_in_the_eval_env_share_one_training(write_sweep: A
     alone = learned[0].model_copy(update={"shared_training": None})
     data = alone.model_dump(mode="json")
     del data["shared_training"]
-    data["train"].update(data["train"].pop("experimental"))  # hashed flat (MOVED)
+    for flat, dotted in MOVED.items():  # options moved into a section are hashed flat
+        section, leaf = dotted.split(".")
+        data["train"][flat] = data["train"][section].pop(leaf)
+    for section in {dotted.split(".")[0] for dotted in MOVED.values()}:
+        assert data["train"].pop(section) == {}, section  # made only of moved options
     del data["train"]["n_step"]  # identity-neutral at 1 (IDENTITY_NEUTRAL, test_exp_spec.py)
     del data["train"]["features"]["energy_estimate"]  # and at False
     del data["train"]["network"]["set_actor"]  # and at "shared"

@@ -66,8 +66,8 @@ def list_checkpoints(folder: Path) -> list[Path]:
 
 
 BEST = "best.pt"
-"""The validation-selected checkpoint of ``TrainConfig.keep_best``; not a ``ckpt-*.pt``, so resume
-and the keep-k rotation ignore it."""
+"""The validation-selected checkpoint of ``TrainConfig.evaluation.keep_best``; not a
+``ckpt-*.pt``, so resume and the keep-k rotation ignore it."""
 
 
 def save_checkpoint(path: Path, payload: dict[str, Any], keep: int | None = None) -> Path:

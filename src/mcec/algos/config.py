@@ -16,8 +16,11 @@ from typing import Any, Literal
 from pydantic import Field, field_validator, model_validator
 
 from mcec.algos.model_config import (  # re-exported: TrainConfig's parts
+    CheckpointConfig,
+    EvaluationConfig,
     ExperimentalConfig,
     FeatureConfig,
+    MATD3Config,
     NetworkConfig,
     NoiseConfig,
     _Frozen,
@@ -25,8 +28,9 @@ from mcec.algos.model_config import (  # re-exported: TrainConfig's parts
 from mcec.algos.ppo_config import PPO_ALGOS, PPOConfig
 from mcec.config.legacy import read_legacy
 
-__all__ = ["OFF_POLICY_OPTIONS", "Algo", "CriticInput", "ExperimentalConfig", "FeatureConfig",
-           "NetworkConfig", "NoiseConfig", "TrainConfig"]
+__all__ = ["OFF_POLICY_OPTIONS", "Algo", "CheckpointConfig", "CriticInput", "EvaluationConfig",
+           "ExperimentalConfig", "FeatureConfig", "MATD3Config", "NetworkConfig", "NoiseConfig",
+           "TrainConfig"]
 
 Algo = Literal["maddpg", "iddpg", "matd3", "mappo", "ippo"]
 CriticInput = Literal["joint-obs", "state"]
@@ -95,9 +99,6 @@ class TrainConfig(_Frozen):
         "al. 2020). The policy then leaves the prior's choice only where the critic's gain "
         "outweighs it. Needs features.kind: set and the pointer head; 0 disables it."
     )
-    policy_delay: int = Field(2, ge=1, description="matd3: critic updates per actor update.")
-    target_noise: float = Field(0.2, ge=0, description="matd3: std of target smoothing noise.")
-    target_noise_clip: float = Field(0.5, ge=0, description="matd3: clip of that noise.")
     hover_deadzone: float = Field(
         0.0, ge=0, lt=1, description="The env receives the action with its horizontal part "
         "shrunk by this much in norm (||a_xy|| <= d hovers; mcec.algos.features.hover_deadzone). "
@@ -128,36 +129,17 @@ class TrainConfig(_Frozen):
     ppo: PPOConfig = Field(
         PPOConfig(), description="mappo and ippo only (mcec.algos.ppo_config). Of the other "
         "fields they read seed, episodes, num_envs, gamma, grad_clip_norm, network "
-        "(actor_hidden, critic_hidden, activation, share_parameters), eval_*, checkpoint_*, "
-        "keep_checkpoints, keep_best, tensorboard, device, torch_threads and env_overrides; the "
+        "(actor_hidden, critic_hidden, activation, share_parameters), evaluation, checkpoints "
+        "(not save_buffer), tensorboard, device, torch_threads and env_overrides; the "
         "replay, noise and update-ratio fields are unused, and the options that change the "
         "off-policy learner are refused."
     )
     features: FeatureConfig = FeatureConfig()
     network: NetworkConfig = NetworkConfig()
     noise: NoiseConfig = NoiseConfig()
-    eval_interval: int = Field(
-        200, ge=0, description="Episodes between deterministic evaluations (0: only at the end)."
-    )
-    eval_episodes: int = Field(
-        16, gt=0, description="Held-out episodes per periodic evaluation, on the validation "
-        "block of evaluation seeds (mcec.evaluation.VALIDATION_START on), never the first ones "
-        "that `mcec evaluate --seeds N` reports; training seeds stay below all of them."
-    )
-    checkpoint_interval: int = Field(
-        100, ge=0, description="Episodes between checkpoints (0: only at the end)."
-    )
-    keep_checkpoints: int = Field(2, ge=1, description="How many recent checkpoints to keep.")
-    keep_best: bool = Field(
-        False, description="After each periodic evaluation on the validation seeds, write "
-        "checkpoints/best.pt when it beats every earlier one (survival rate, then average "
-        "residual energy; episode reward on other envs). `mcec evaluate --policy RUN` and the "
-        "sweep runner then evaluate best.pt: model selection on validation seeds, never on the "
-        "reporting seeds."
-    )
-    save_buffer: bool = Field(
-        True, description="Store the replay buffer in checkpoints (needed for an exact resume)."
-    )
+    matd3: MATD3Config = MATD3Config()
+    evaluation: EvaluationConfig = EvaluationConfig()
+    checkpoints: CheckpointConfig = CheckpointConfig()
     tensorboard: bool = Field(True, description="Write TensorBoard event files.")
     device: str = Field("cpu", description="torch device: cpu, cuda, cuda:1, ...")
     torch_threads: int = Field(1, ge=1, le=256, description="torch.set_num_threads for the run.")
@@ -351,11 +333,11 @@ class TrainConfig(_Frozen):
     @property
     def actor_delay(self) -> int:
         """Critic updates per actor (and target) update."""
-        return self.policy_delay if self.algo == "matd3" else 1
+        return self.matd3.policy_delay if self.algo == "matd3" else 1
 
     @property
     def smoothing(self) -> bool:
-        return self.algo == "matd3" and self.target_noise > 0
+        return self.algo == "matd3" and self.matd3.target_noise > 0
 
     @property
     def learning_starts(self) -> int:

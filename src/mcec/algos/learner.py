@@ -6,7 +6,7 @@ One implementation; the variants are parameters of :class:`~mcec.algos.config.Tr
   (eq. 24).
 - ``iddpg``: the same update with local critics Q_j(o_j, a_j) (eqs. 17-19 per UAV).
 - ``matd3``: twin critics (the target takes their minimum), target policy smoothing clipped to
-  the action bounds, and actor and target updates every ``policy_delay`` critic updates.
+  the action bounds, and actor and target updates every ``matd3.policy_delay`` critic updates.
 
 The loss variants (the pointer's gradient, the prior anchor, the conservative critic penalty)
 are objects of :mod:`mcec.algos.objectives`, chosen at construction.
@@ -294,7 +294,8 @@ class Learner:
             next_a = actor(batch.next_obs)  # eq. 23, (M, W, A)
         if cfg.smoothing:  # target policy smoothing, clipped to the action bounds
             eps = torch.randn(next_a.shape, generator=self.gen).to(self.device)
-            eps = (eps * cfg.target_noise).clamp(-cfg.target_noise_clip, cfg.target_noise_clip)
+            noise, clip = cfg.matd3.target_noise, cfg.matd3.target_noise_clip
+            eps = (eps * noise).clamp(-clip, clip)
             next_a = (next_a + eps).clamp(-1.0, 1.0)
         target_in = self.critic_input(batch.next_obs, next_a, batch.next_state)
         if hand:

@@ -61,9 +61,9 @@ def run_rounds(tr: RoundTrainer) -> None:
                 survival = np.mean([r.get("survival_rate", np.nan) for r in rows])
                 bar.set_postfix(reward=f"{reward:.1f}", survival=f"{survival:.3f}",
                                 refresh=False)
-            if crossed(before, tr.episodes, cfg.eval_interval):
+            if crossed(before, tr.episodes, cfg.evaluation.interval):
                 tr.evaluate()
-            if crossed(before, tr.episodes, cfg.checkpoint_interval):
+            if crossed(before, tr.episodes, cfg.checkpoints.interval):
                 tr.save()
             tr.logger.flush()
         final_eval = tr.last_eval_episode != tr.episodes
@@ -86,8 +86,8 @@ def validate(policy: Any, env_cfg: EnvConfig | None, make_env: Callable[[int], A
 
 
 def selection_score(row: dict[str, Any]) -> tuple[float, ...]:
-    """What ``keep_best`` maximizes: (survival rate, average residual energy) on the BSSN env,
-    the episode reward elsewhere."""
+    """What ``evaluation.keep_best`` maximizes: (survival rate, average residual energy) on the
+    BSSN env, the episode reward elsewhere."""
     if "survival_rate" in row:
         return (float(row["survival_rate"]), float(row.get("avg_residual_energy_j", 0.0)))
     return (float(row.get("episode_reward", 0.0)),)
@@ -95,13 +95,13 @@ def selection_score(row: dict[str, Any]) -> tuple[float, ...]:
 
 def record_evaluation(tr: Any, res: dict[str, float],
                       best_state: Callable[[], dict[str, Any]]) -> dict[str, Any]:
-    """Log an evaluation's row (eval.csv, TensorBoard) and, with ``keep_best``, write
+    """Log an evaluation's row (eval.csv, TensorBoard) and, with ``evaluation.keep_best``, write
     ``best_state()`` as the best checkpoint when the row's :func:`selection_score` is the
     highest so far. Returns the row."""
     row = {"episode": tr.episodes, "env_steps": tr.env_steps, **res}
     tr.logger.evaluation(row)
     tr.last_eval, tr.last_eval_episode = row, tr.episodes
-    if tr.cfg.keep_best:
+    if tr.cfg.evaluation.keep_best:
         score = selection_score(row)
         if tr.best_score is None or score > tr.best_score:
             tr.best_score, tr.best_episode = score, tr.episodes

@@ -165,6 +165,51 @@ class FeatureConfig(_Frozen):
     )
 
 
+class MATD3Config(_Frozen):
+    """MATD3's settings (Fujimoto et al. 2018, TD3, per agent): read only by ``algo: matd3``.
+    The flat spellings (``policy_delay``, ``target_noise``, ``target_noise_clip``) are read into
+    this section (:data:`mcec.config.legacy.MOVED`)."""
+
+    policy_delay: int = Field(2, ge=1, description="Critic updates per actor update.")
+    target_noise: float = Field(0.2, ge=0, description="Std of the target smoothing noise.")
+    target_noise_clip: float = Field(0.5, ge=0, description="Clip of that noise.")
+
+
+class EvaluationConfig(_Frozen):
+    """Periodic validation during training. Flat spellings ``eval_interval``,
+    ``eval_episodes`` and ``keep_best`` are read into this section."""
+
+    interval: int = Field(
+        200, ge=0, description="Episodes between deterministic evaluations (0: only at the end)."
+    )
+    episodes: int = Field(
+        16, gt=0, description="Held-out episodes per periodic evaluation, on the validation "
+        "block of evaluation seeds (mcec.evaluation.VALIDATION_START on), never the first ones "
+        "that `mcec evaluate --seeds N` reports; training seeds stay below all of them."
+    )
+    keep_best: bool = Field(
+        False, description="After each periodic evaluation on the validation seeds, write "
+        "checkpoints/best.pt when it beats every earlier one (survival rate, then average "
+        "residual energy; episode reward on other envs). `mcec evaluate --policy RUN` and the "
+        "sweep runner then evaluate best.pt: model selection on validation seeds, never on the "
+        "reporting seeds."
+    )
+
+
+class CheckpointConfig(_Frozen):
+    """Checkpoints during training (written atomically, mcec.algos.checkpoint). Flat spellings
+    ``checkpoint_interval``, ``keep_checkpoints`` and ``save_buffer`` are read into this
+    section."""
+
+    interval: int = Field(
+        100, ge=0, description="Episodes between checkpoints (0: only at the end)."
+    )
+    keep: int = Field(2, ge=1, description="How many recent checkpoints to keep.")
+    save_buffer: bool = Field(
+        True, description="Store the replay buffer in checkpoints (needed for an exact resume)."
+    )
+
+
 class ExperimentalConfig(_Frozen):
     """Options of the off-policy learner kept for the results in docs/lab-log.md that rest on
     them (n-step targets, TD3+BC, conservative critics, critic-only warm-up, node shaping); no

@@ -176,7 +176,7 @@ everything that follows from N and M."""
 
 def load_policy(path: str | Path, env_cfg: EnvConfig | None = None) -> LearnedPolicy:
     """A run folder (its validation-selected ``checkpoints/best.pt`` when the run kept one, see
-    ``TrainConfig.keep_best``, else its newest checkpoint) or a checkpoint file -> a
+    ``TrainConfig.evaluation.keep_best``, else its newest checkpoint) or a checkpoint file -> a
     :class:`LearnedPolicy`.
 
     With ``env_cfg``, the checkpoint's spaces are checked against that environment and a mismatch

@@ -203,7 +203,7 @@ class PPOTrainer:
                    "updates": self.updates, "wall_s": round(self.wall_s, 2),
                    "env_steps_per_s": round(self.env_steps / max(self.wall_s, 1e-9), 1),
                    "final_eval": self.last_eval,
-                   "best_episode": self.best_episode if cfg.keep_best else None}
+                   "best_episode": self.best_episode if cfg.evaluation.keep_best else None}
         (self.run_dir / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
         return self.last_eval
 
@@ -278,7 +278,7 @@ class PPOTrainer:
     def evaluate(self) -> dict[str, float]:
         """The deterministic policy on the validation seeds; logged to eval.csv."""
         res = validate(self.policy(), self.env_cfg, self.make_env,
-                       held_out_seeds(self.cfg.eval_episodes))
+                       held_out_seeds(self.cfg.evaluation.episodes))
         return record_evaluation(self, res, self.state_dict)
 
     # ------------------------------------------------------------------ state
@@ -317,7 +317,7 @@ class PPOTrainer:
     def save(self) -> Path:
         path = self.run_dir / "checkpoints" / checkpoint_name(self.episodes)
         self.last_save_episode = self.episodes
-        return save_checkpoint(path, self.state_dict(), keep=self.cfg.keep_checkpoints)
+        return save_checkpoint(path, self.state_dict(), keep=self.cfg.checkpoints.keep)
 
 
 def target_fingerprint(spaces: dict[str, Any], k: int, mode: str = "target") -> dict[str, Any]:

@@ -268,7 +268,7 @@ class Trainer:
                              self.cfg.device, hover=self.cfg.hover_deadzone)
 
     def eval_seeds(self) -> list[int]:
-        return held_out_seeds(self.cfg.eval_episodes)
+        return held_out_seeds(self.cfg.evaluation.episodes)
 
     def evaluate(self) -> dict[str, float]:
         """Deterministic actors on the held-out seeds; logged to eval.csv and TensorBoard, with
@@ -285,7 +285,7 @@ class Trainer:
     # ------------------------------------------------------------------ state
     def state_dict(self, with_buffer: bool | None = None) -> dict[str, Any]:
         """Everything needed to continue exactly (see :mod:`mcec.algos.checkpoint`)."""
-        with_buffer = self.cfg.save_buffer if with_buffer is None else with_buffer
+        with_buffer = self.cfg.checkpoints.save_buffer if with_buffer is None else with_buffer
         return {
             "config": {"train": self.cfg.model_dump(mode="json"),
                        "env": self.env_cfg.model_dump(mode="json") if self.env_cfg else None},
@@ -326,16 +326,16 @@ class Trainer:
                           "empty one and will not match an uninterrupted run", stacklevel=2)
 
     def save(self) -> Path:
-        """Checkpoint now (between rounds); keeps the newest ``keep_checkpoints``."""
+        """Checkpoint now (between rounds); keeps the newest ``checkpoints.keep``."""
         path = self.run_dir / "checkpoints" / checkpoint_name(self.episodes)
         self.last_save_episode = self.episodes
-        return save_checkpoint(path, self.state_dict(), keep=self.cfg.keep_checkpoints)
+        return save_checkpoint(path, self.state_dict(), keep=self.cfg.checkpoints.keep)
 
     def _write_summary(self) -> None:
         summary = {"episodes": self.episodes, "env_steps": self.env_steps,
                    "updates": self.updates, "wall_s": round(self.wall_s, 2),
                    "env_steps_per_s": round(self.env_steps / max(self.wall_s, 1e-9), 1),
                    "final_eval": self.last_eval,
-                   "best_episode": self.best_episode if self.cfg.keep_best else None}
+                   "best_episode": self.best_episode if self.cfg.evaluation.keep_best else None}
         (self.run_dir / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
 

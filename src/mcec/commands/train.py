@@ -103,5 +103,5 @@ def run(args: argparse.Namespace) -> int:
         return 1
     keys = ("survival_rate", "avg_residual_energy_j", "dead_nodes", "episode_reward")
     shown = ", ".join(f"{k} {result[k]:.4g}" for k in keys if k in result)
-    print(f"final evaluation on {trainer.cfg.eval_episodes} held-out seeds: {shown}")
+    print(f"final evaluation on {trainer.cfg.evaluation.episodes} held-out seeds: {shown}")
     return 0

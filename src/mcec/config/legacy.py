@@ -18,11 +18,21 @@ is refused. Run identities put them back at that value (:func:`mcec.experiments.
 so those folders keep their names."""
 
 
-MOVED: dict[str, str] = {name: f"experimental.{name}" for name in (
-    "n_step", "bc_alpha", "cql_alpha", "critic_warmup_updates", "node_shaping",
-    "node_shaping_full")}
-"""Options moved into the ``experimental`` section (old flat key -> its dotted place). The flat
+MOVED: dict[str, str] = {
+    **{name: f"experimental.{name}" for name in (
+        "n_step", "bc_alpha", "cql_alpha", "critic_warmup_updates", "node_shaping",
+        "node_shaping_full")},
+    **{name: f"matd3.{name}" for name in ("policy_delay", "target_noise", "target_noise_clip")},
+    "eval_interval": "evaluation.interval", "eval_episodes": "evaluation.episodes",
+    "keep_best": "evaluation.keep_best",
+    "checkpoint_interval": "checkpoints.interval", "keep_checkpoints": "checkpoints.keep",
+    "save_buffer": "checkpoints.save_buffer",
+}
+"""Options moved into a section (old flat key -> its dotted place): the ``experimental``
+options (2026-12-22), MATD3's, the evaluation's and the checkpoints' (2026-12-22). The flat
 spelling is still read there; run identities hash them flat, as the folders before the move."""
+SECTIONS = tuple(sorted({new.partition(".")[0] for new in MOVED.values()}))
+"""The sections :data:`MOVED` fills, each made only of moved options."""
 
 
 def read_legacy(data: dict[str, Any]) -> dict[str, Any]:
@@ -51,8 +61,9 @@ def flat_identity(train: dict[str, Any]) -> None:
         sub = train.get(section)
         if isinstance(sub, dict) and leaf in sub:
             train[old] = sub.pop(leaf)
-    if isinstance(train.get("experimental"), dict) and not train["experimental"]:
-        del train["experimental"]
+    for section in SECTIONS:
+        if isinstance(train.get(section), dict) and not train[section]:
+            del train[section]
     for dotted, value in RETIRED.items():
         section, _, leaf = dotted.rpartition(".")
         holder = train.setdefault(section, {}) if section else train

@@ -152,8 +152,11 @@ def check_training(train_dir: Path) -> None:
 
     import pandas as pd
 
+    from mcec.algos.logger import metrics_file
+
     summary = train_dir / "summary.json"
-    metrics = train_dir / "metrics.csv"
+    # metrics.csv.gz where the training folder comes from an archive (a pretrained run)
+    metrics = metrics_file(train_dir) or train_dir / "metrics.csv"
     if not summary.is_file():
         raise ValueError(f"{train_dir}: no summary.json: the training did not finish")
     episodes = int(json.loads(summary.read_text())["episodes"])

@@ -11,6 +11,7 @@ from __future__ import annotations
 import copy
 import hashlib
 import json
+from pathlib import Path
 from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator
@@ -203,6 +204,14 @@ defaults is still left out) and ``train.action_mode`` (2026-12-22) are read by m
 only: the off-policy trainer never reads them."""
 
 
+def portable_folder(path: str) -> str:
+    """A pretrained training folder as its identity names it: the run folder's name (a content
+    hash of that run) with its ``train`` part, not the absolute path the sweep resolved, so a
+    sweep that plays committed ``results/*/runs/*`` names the same runs in every checkout."""
+    p = Path(path)
+    return f"{p.parent.name}/{p.name}" if p.name == "train" else p.name
+
+
 def _identity(data: dict[str, Any]) -> str:
     """Canonical JSON of a run's dump, without the identity-neutral fields at their value, with
     the retired options at theirs and the moved ones flat (:func:`mcec.config.legacy
@@ -210,6 +219,8 @@ def _identity(data: dict[str, Any]) -> str:
     data = copy.deepcopy(data)
     if isinstance(data.get("train"), dict):
         flat_identity(data["train"])
+    if data.get("pretrained"):  # where the checkout lies is not part of what was run
+        data["pretrained"] = portable_folder(data["pretrained"])
     for path, value in IDENTITY_NEUTRAL:
         node: Any = data
         for key in path[:-1]:
