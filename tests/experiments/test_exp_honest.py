@@ -33,7 +33,13 @@ def test_the_paper_name_is_kept_for_the_papers_configuration() -> None:
 
     noisy = TrainConfig(noise=NoiseConfig(sigma_end=0.3)).model_dump(mode="json")
     assert method_name(noisy) == "MCEC-MADDPG"
-    assert hyperparameter_changes(noisy)["noise"]["sigma_end"] == 0.3
+    assert hyperparameter_changes(noisy) == {"noise": {"sigma_end": 0.3}}  # the changed entry
+    from mcec.algos.ppo_config import CloneConfig
+
+    ppo = TrainConfig(algo="mappo", action_mode="job", features={"kind": "set"})
+    ppo = ppo.model_copy(update={"ppo": ppo.ppo.model_copy(update={
+        "lr": 1e-3, "clone": CloneConfig(controller="njnp")})})
+    assert hyperparameter_changes(ppo.model_dump(mode="json")) == {"ppo": {"lr": 1e-3}}
 
 
 def test_a_departing_configuration_is_named_by_what_it_changes() -> None:

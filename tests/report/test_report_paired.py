@@ -84,6 +84,27 @@ def test_the_hypothesis_baseline_gets_a_paired_row() -> None:
     assert list(plain["heuristic"]) == ["njnp"]
 
 
+def test_a_learned_baseline_is_compared_with_the_others_not_with_itself() -> None:
+    """A hypothesis against another learned method (its earlier configuration): a row for the
+    new one against it, none for the baseline against itself."""
+    from mcec.report.data import Group
+    from mcec.report.tables import paired_frame
+
+    frame = pd.DataFrame(
+        _rows("njnp", "heuristic", "njnp-x", [10, 20, 30, 40])
+        + _rows("old", "learned", "o1", [2, 3, 4, 5])
+        + _rows("old", "learned", "o2", [4, 5, 6, 7])
+        + _rows("new", "learned", "n1", [5, 6, 7, 8])
+        + _rows("new", "learned", "n2", [7, 8, 9, 10]))
+    hyp = {"claim": "c", "metric": "avg_residual_energy_j", "baseline": "old"}
+    group = Group("g", pd.DataFrame(), {"spec": {"hypothesis": hyp}}, episodes=frame)
+    rows = paired_frame(group, (("avg_residual_energy_j", "Avg (J)", 1.0),))
+    pairs = sorted(zip(rows["learned"], rows["heuristic"], strict=True))
+    assert pairs == [("new", "njnp"), ("new", "old"), ("old", "njnp")]
+    against_old = rows[(rows["learned"] == "new") & (rows["heuristic"] == "old")].iloc[0]
+    assert against_old["diff"] == pytest.approx(3.0)  # 6.5 and 8.5 against old's mean 4.5
+
+
 def test_grid_sweeps_get_a_paired_table_per_point_from_that_points_runs(tmp_path) -> None:
     """Two grid points, each with its own idle run and two learned seeds: each point's paired
     row uses its own episodes only (the values differ by point, so mixing them would show)."""

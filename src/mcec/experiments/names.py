@@ -145,7 +145,19 @@ def hyperparameter_changes(train: Mapping[str, Any]) -> dict[str, Any]:
     """Table 1 / optimiser fields that differ from their defaults."""
     default = _legacy_form(_defaults(str(train.get("algo", "maddpg"))))
     flat = _legacy_form(train)
-    return {k: flat[k] for k in HYPERPARAMETERS if k in flat and flat[k] != default.get(k)}
+    out: dict[str, Any] = {}
+    for k in HYPERPARAMETERS:
+        if k not in flat or flat[k] == default.get(k):
+            continue
+        if isinstance(flat[k], dict) and isinstance(default.get(k), dict):
+            # a section: only its changed entries; ppo.clone is a departure, named, not tuned
+            changed = {leaf: v for leaf, v in flat[k].items()
+                       if v != default[k].get(leaf) and (k, leaf) != ("ppo", "clone")}
+            if changed:
+                out[k] = changed
+        else:
+            out[k] = flat[k]
+    return out
 
 
 def method_name(train: Mapping[str, Any], train_env: Mapping[str, Any] | None = None,

@@ -295,7 +295,7 @@ def paired_frame(group: Group,
         return [*best, extra] if named and extra not in best else best
 
     frames = [paired(ep, [key], m, h) for key, _, _ in metrics if key in ep
-              for m in learned for h in against(key)]
+              for m in learned for h in against(key) if h != m]
     frames = [f for f in frames if not f.empty]
     return pd.concat(frames, ignore_index=True) if frames else pd.DataFrame()
 
