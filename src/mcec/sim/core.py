@@ -17,6 +17,13 @@ from numpy.typing import NDArray
 from mcec.config.schema import EnvConfig
 from mcec.sim import kernel, physics, safety
 from mcec.sim.information import Knowledge
+from mcec.sim.metrics import (  # the metric names are re-exported: the core's interface
+    EPISODE_METRICS,
+    INT_METRICS,
+    SHIELD_COLS,
+    SLOT_METRICS,
+    EpisodeSums,
+)
 from mcec.sim.observation import (
     global_state,
     never_seen,
@@ -31,69 +38,10 @@ from mcec.sim.reward import rewards
 from mcec.sim.rng import counter_innovation, counter_uniform
 from mcec.sim.state import EnvState
 
+__all__ = ["EPISODE_METRICS", "INT_METRICS", "SLOT_METRICS", "BatchedCore", "StepResult",
+           "resolve_backend"]
+
 MOBILITY_SALT = np.uint64(kernel.MOBILITY_SALT)
-
-SLOT_METRICS = (
-    "avg_residual_energy_j",
-    "min_residual_energy_j",
-    "dead_nodes",
-    "survival_rate",
-    "throughput_kbps",
-    "collisions",
-    "energy_delivered_j",
-    "energy_transmitted_j",
-    "uav_energy_spent_j",
-    "charging_uavs",
-    "depleted_uavs",
-    "jain_fairness",
-    "depot_energy_j",
-    "stranded_uavs",
-    "safety_interventions",
-    "safety_infeasible",
-    "needy_distance_m",
-)
-"""Keys of the per-slot metrics (each a (B,) array), see :meth:`BatchedCore.step`."""
-
-EPISODE_METRICS = (
-    "episode_reward",
-    "avg_residual_energy_j",
-    "min_residual_energy_j",
-    "final_avg_residual_energy_j",
-    "dead_nodes",
-    "survival_rate",
-    "throughput_kbps",
-    "collisions",
-    "energy_delivered_j",
-    "uav_energy_spent_j",
-    "charging_efficiency",
-    "jain_fairness",
-    "depleted_uavs",
-    "stranded_uavs",
-    "depot_energy_j",
-    "safety_interventions",
-    "safety_infeasible",
-    "charging_slot_fraction",
-    "needy_distance_m",
-    "network_lifetime_s",
-    "length",
-)
-"""Keys of the episode summary emitted when an episode ends."""
-
-
-INT_METRICS = ("dead_nodes", "collisions", "charging_uavs", "depleted_uavs", "stranded_uavs",
-               "safety_interventions", "safety_infeasible")
-_ACC_KEYS = ("reward", "energy", "throughput", "collisions", "delivered", "transmitted", "spent",
-             "fairness", "depot", "interventions", "infeasible", "needy", "charging_slots")
-"""Episode sums: the team reward, then these slot metrics (same order as _ACC_COLS)."""
-_ACC_COLS = np.array([SLOT_METRICS.index(k) for k in (
-    "avg_residual_energy_j", "throughput_kbps", "collisions", "energy_delivered_j",
-    "energy_transmitted_j", "uav_energy_spent_j", "jain_fairness", "depot_energy_j",
-    "safety_interventions", "safety_infeasible", "needy_distance_m")])
-_CHARGING_COL = SLOT_METRICS.index("charging_uavs")
-_SHIELD_COLS = [SLOT_METRICS.index("safety_interventions"), SLOT_METRICS.index("safety_infeasible")]
-_MIN_COL = SLOT_METRICS.index("min_residual_energy_j")
-_DEAD_COL = SLOT_METRICS.index("dead_nodes")
-
 
 @dataclass(frozen=True)
 class StepResult:
@@ -161,14 +109,7 @@ class BatchedCore:
         self._rngs = [np.random.default_rng() for _ in range(num_envs)]  # until seed() is called
         self._params, self._flags = kernel_vectors(cfg, self.params)
         self.knowledge = Knowledge(cfg, num_envs)
-        self._acc_sum = np.zeros((num_envs, len(_ACC_KEYS)))
-        self._acc_min = np.full(num_envs, np.inf)
-        self._first_death = np.full(num_envs, -1, dtype=np.int64)  # slot of the first death
-        self._acc: dict[str, NDArray[np.float64]] = {
-            **{k: self._acc_sum[:, i] for i, k in enumerate(_ACC_KEYS)},
-            "min_energy": self._acc_min,
-        }
-        self._reset_accumulators(np.ones(num_envs, dtype=bool))
+        self.episode = EpisodeSums(num_envs)
 
     # ----------------------------------------------------------------------------- reset
     def _start_positions(self) -> NDArray[np.float64]:
@@ -225,12 +166,7 @@ class BatchedCore:
         sense(sub, dx * dx + dy * dy, self.cfg.observation.sensing_radius_m, self._memory_m == 1)
         s.seen_energy[mask], s.seen_step[mask] = sub.seen_energy, sub.seen_step
         self.knowledge.reset(s, mask)
-        self._reset_accumulators(mask)
-
-    def _reset_accumulators(self, mask: NDArray[np.bool_]) -> None:
-        self._acc_sum[mask] = 0.0
-        self._acc_min[mask] = np.inf
-        self._first_death[mask] = -1
+        self.episode.reset(mask)
 
     # ----------------------------------------------------------------------------- step
     def step(self, actions: NDArray[np.float64]) -> StepResult:
@@ -253,12 +189,12 @@ class BatchedCore:
             self._params, self._flags, obs, r, mt, targets,
         )
         if shield is not None:
-            mt[:, _SHIELD_COLS[0]] = shield[1].sum(axis=1)
-            mt[:, _SHIELD_COLS[1]] = shield[2]
+            mt[:, SHIELD_COLS[0]] = shield[1].sum(axis=1)
+            mt[:, SHIELD_COLS[1]] = shield[2]
         metrics: dict[str, NDArray[Any]] = dict(zip(SLOT_METRICS, mt.T, strict=True))
         for k in INT_METRICS:
             metrics[k] = metrics[k].astype(np.int64)
-        self._accumulate(r, mt)
+        self.episode.add(r, mt, self.state.t)
         if self.knowledge.reports:
             self.knowledge.after_step(s)
             obs = observe(s, self.cfg)
@@ -390,7 +326,7 @@ class BatchedCore:
         metric_rows = np.stack(
             [np.asarray(metrics[k], dtype=np.float64) for k in SLOT_METRICS], axis=1
         ).astype(np.float64)
-        self._accumulate(r, metric_rows)
+        self.episode.add(r, metric_rows, self.state.t)
         terminated = (alive_n == 0) & (not nc.revive_on_charge)
         truncated = (s.t >= sc.episode_steps) & ~terminated
         self.knowledge.after_step(s)
@@ -412,48 +348,10 @@ class BatchedCore:
         )
 
     # ----------------------------------------------------------------------------- metrics
-    def _accumulate(self, r: NDArray[np.float64], rows: NDArray[np.float64]) -> None:
-        """Add one slot to the episode sums; ``rows`` (B, len(SLOT_METRICS)) are its metrics."""
-        self._acc_sum[:, 0] += r.sum(axis=1) * (1.0 / self.m)
-        self._acc_sum[:, 1:-1] += rows[:, _ACC_COLS]
-        self._acc_sum[:, -1] += rows[:, _CHARGING_COL] > 0
-        np.minimum(self._acc_min, rows[:, _MIN_COL], out=self._acc_min)
-        first = (self._first_death < 0) & (rows[:, _DEAD_COL] > 0)
-        self._first_death[first] = self.state.t[first]
-
     def episode_summary(self, metrics: dict[str, NDArray[Any]]) -> dict[str, NDArray[np.float64]]:
-        """Episode metrics so far, (B,) each (see :data:`EPISODE_METRICS`).
-
-        Time averages are over the slots played, eq. (2) for the residual energy; ``episode_reward``
-        is the team's cumulative reward, averaged over UAVs.
-        """
-        a = self._acc
-        steps = np.maximum(self.state.t, 1).astype(np.float64)
-        tx = a["transmitted"]
-        return {
-            "episode_reward": a["reward"].copy(),
-            "avg_residual_energy_j": a["energy"] / steps,
-            "min_residual_energy_j": a["min_energy"].copy(),
-            "final_avg_residual_energy_j": metrics["avg_residual_energy_j"].astype(np.float64),
-            "dead_nodes": metrics["dead_nodes"].astype(np.float64),
-            "survival_rate": metrics["survival_rate"].astype(np.float64),
-            "throughput_kbps": a["throughput"] / steps,
-            "collisions": a["collisions"].copy(),
-            "energy_delivered_j": a["delivered"].copy(),
-            "uav_energy_spent_j": a["spent"].copy(),
-            "charging_efficiency": np.where(tx > 0, a["delivered"] / np.maximum(tx, 1e-12), 0.0),
-            "jain_fairness": a["fairness"] / steps,
-            "depleted_uavs": metrics["depleted_uavs"].astype(np.float64),
-            "stranded_uavs": metrics["stranded_uavs"].astype(np.float64),
-            "depot_energy_j": a["depot"].copy(),
-            "safety_interventions": a["interventions"].copy(),
-            "safety_infeasible": a["infeasible"].copy(),
-            "charging_slot_fraction": a["charging_slots"] / steps,
-            "needy_distance_m": a["needy"] / steps,
-            "network_lifetime_s": np.where(self._first_death < 0, self.state.t,
-                                           self._first_death) * self.cfg.scenario.slot_s,
-            "length": self.state.t.astype(np.float64),
-        }
+        """Episode metrics so far, (B,) each (:data:`EPISODE_METRICS`,
+        :meth:`mcec.sim.metrics.EpisodeSums.summary`)."""
+        return self.episode.summary(metrics, self.state.t, self.cfg.scenario.slot_s)
 
     # ----------------------------------------------------------------------------- views
     def observations(self) -> NDArray[np.float32]:
