@@ -65,3 +65,21 @@ def test_committed_results_rebuild_their_tables(tmp_path: Path) -> None:
             pd.testing.assert_frame_equal(pd.read_csv(out / table.name), pd.read_csv(table),
                                           check_exact=False, rtol=1e-12)
 
+
+
+def test_archive_keeps_a_cloned_starts_record(tmp_path: Path) -> None:
+    """clone.json (ppo.clone's fit and teacher) is one of a training folder's small files."""
+    from mcec.experiments.archive import archive
+
+    src = tmp_path / "sweep"
+    (src / "sweeps").mkdir(parents=True)
+    (src / "sweeps" / "s.yaml").write_text("name: s\nruns: []\n")
+    train = src / "runs" / "mappo-s0-x" / "train"
+    train.mkdir(parents=True)
+    (train.parent / "run.yaml").write_text("method: mappo\n")
+    (train / "clone.json").write_text('{"accuracy_after": 0.5}\n')
+    (train / "config.yaml").write_text("train: {}\n")
+    archive(src, tmp_path / "kept")
+    kept = tmp_path / "kept" / "runs" / "mappo-s0-x" / "train"
+    assert (kept / "clone.json").read_text() == '{"accuracy_after": 0.5}\n'
+    assert (kept / "config.yaml").is_file()

@@ -24,7 +24,7 @@ from mcec.experiments import runfolder as rf
 COMPRESSED = ("timeseries.csv",)
 """Evaluation files written gzipped (``NAME.gz``, which the results index reads as well): the
 slot-by-slot series are the large ones."""
-TRAIN_FILES = ("config.yaml", "eval.csv", "summary.json")
+TRAIN_FILES = ("config.yaml", "eval.csv", "summary.json", "clone.json")
 TRAIN_COMPRESSED = ("metrics.csv",)
 """Training files written gzipped: the per-episode log (about 300 bytes an episode)."""
 RUN_FILES = (rf.RUN_YAML, "done", rf.ERROR, rf.TRAJECTORY)
