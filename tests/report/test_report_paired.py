@@ -65,18 +65,27 @@ def test_table2_paper_column_is_for_the_papers_methods_only() -> None:
     assert not is_paper_method("njnp", {})  # the paper has no NJNP row
 
 
+def _against_baseline(baseline: str, runs: list[tuple[str, str, str, list[float]]]
+                      ) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """The episodes of ``runs`` (method, kind, run_id, values) and their paired rows under a
+    hypothesis on the residual energy that names ``baseline``."""
+    from mcec.report.data import Group
+    from mcec.report.tables import paired_frame
+
+    frame = pd.DataFrame([row for run in runs for row in _rows(*run)])
+    hyp = {"claim": "c", "metric": "avg_residual_energy_j", "baseline": baseline}
+    group = Group("g", pd.DataFrame(), {"spec": {"hypothesis": hyp}}, episodes=frame)
+    return frame, paired_frame(group, (("avg_residual_energy_j", "Avg (J)", 1.0),))
+
+
 def test_the_hypothesis_baseline_gets_a_paired_row() -> None:
     from mcec.report.data import Group
     from mcec.report.tables import paired_frame
 
-    frame = pd.DataFrame(
-        _rows("njnp", "heuristic", "njnp-x", [10, 20, 30, 40])
-        + _rows("idle", "heuristic", "idle-x", [1, 2, 3, 4])
-        + _rows("maddpg", "learned", "a", [2, 3, 4, 5])
-        + _rows("maddpg", "learned", "b", [3, 4, 5, 6]))
-    hyp = {"claim": "c", "metric": "avg_residual_energy_j", "baseline": "idle"}
-    group = Group("g", pd.DataFrame(), {"spec": {"hypothesis": hyp}}, episodes=frame)
-    rows = paired_frame(group, (("avg_residual_energy_j", "Avg (J)", 1.0),))
+    frame, rows = _against_baseline("idle", [
+        ("njnp", "heuristic", "njnp-x", [10, 20, 30, 40]),
+        ("idle", "heuristic", "idle-x", [1, 2, 3, 4]),
+        ("maddpg", "learned", "a", [2, 3, 4, 5]), ("maddpg", "learned", "b", [3, 4, 5, 6])])
     assert list(rows["heuristic"]) == ["njnp", "idle"]  # idle is a floor: only as the baseline
     assert rows.iloc[1]["diff"] == pytest.approx(1.5)
     plain = paired_frame(Group("g", pd.DataFrame(), None, episodes=frame),
@@ -87,18 +96,10 @@ def test_the_hypothesis_baseline_gets_a_paired_row() -> None:
 def test_a_learned_baseline_is_compared_with_the_others_not_with_itself() -> None:
     """A hypothesis against another learned method (its earlier configuration): a row for the
     new one against it, none for the baseline against itself."""
-    from mcec.report.data import Group
-    from mcec.report.tables import paired_frame
-
-    frame = pd.DataFrame(
-        _rows("njnp", "heuristic", "njnp-x", [10, 20, 30, 40])
-        + _rows("old", "learned", "o1", [2, 3, 4, 5])
-        + _rows("old", "learned", "o2", [4, 5, 6, 7])
-        + _rows("new", "learned", "n1", [5, 6, 7, 8])
-        + _rows("new", "learned", "n2", [7, 8, 9, 10]))
-    hyp = {"claim": "c", "metric": "avg_residual_energy_j", "baseline": "old"}
-    group = Group("g", pd.DataFrame(), {"spec": {"hypothesis": hyp}}, episodes=frame)
-    rows = paired_frame(group, (("avg_residual_energy_j", "Avg (J)", 1.0),))
+    _, rows = _against_baseline("old", [
+        ("njnp", "heuristic", "njnp-x", [10, 20, 30, 40]),
+        ("old", "learned", "o1", [2, 3, 4, 5]), ("old", "learned", "o2", [4, 5, 6, 7]),
+        ("new", "learned", "n1", [5, 6, 7, 8]), ("new", "learned", "n2", [7, 8, 9, 10])])
     pairs = sorted(zip(rows["learned"], rows["heuristic"], strict=True))
     assert pairs == [("new", "njnp"), ("new", "old"), ("old", "njnp")]
     against_old = rows[(rows["learned"] == "new") & (rows["heuristic"] == "old")].iloc[0]
